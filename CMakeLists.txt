@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(hzdhlip VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the optimiser and the simulation are far too slow in Debug.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HZDHLIP_BUILD_TESTS "Build the unit tests" ON)
+option(HZDHLIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+# Data shipped with the project (models, gait library, scenarios).
+set(HZDHLIP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The library: every source under src/, one folder per layer (see README).
+file(GLOB_RECURSE HZDHLIP_SOURCES CONFIGURE_DEPENDS src/hzdhlip/*.cpp)
+add_library(hzdhlip_lib ${HZDHLIP_SOURCES})
+target_include_directories(hzdhlip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(hzdhlip_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_DATA_DIR}")
+target_compile_options(hzdhlip_lib PRIVATE -Wall -Wextra)
+target_link_libraries(hzdhlip_lib PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
+                      nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT)
+set_target_properties(hzdhlip_lib PROPERTIES OUTPUT_NAME hzdhlip)
+
+# The command-line tool: each app/cmd_*.cpp registers one subcommand.
+file(GLOB HZDHLIP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(hzdhlip ${HZDHLIP_APP_SOURCES})
+target_link_libraries(hzdhlip PRIVATE hzdhlip_lib CLI11::CLI11)
+target_compile_options(hzdhlip PRIVATE -Wall -Wextra)
+find_package(glfw3 QUIET)
+if(glfw3_FOUND)
+  target_link_libraries(hzdhlip PRIVATE glfw)
+  target_compile_definitions(hzdhlip PRIVATE HZDHLIP_HAVE_GLFW=1)
+endif()
+
+if(HZDHLIP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE HZDHLIP_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(hzdhlip_tests ${HZDHLIP_TEST_SOURCES})
+  target_link_libraries(hzdhlip_tests PRIVATE hzdhlip_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(hzdhlip_tests PRIVATE
+    HZDHLIP_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures"
+    HZDHLIP_CLI="$<TARGET_FILE:hzdhlip>")
+  add_dependencies(hzdhlip_tests hzdhlip)
+  include(GoogleTest)
+  gtest_discover_tests(hzdhlip_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(HZDHLIP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB HZDHLIP_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(hzdhlip_bench ${HZDHLIP_BENCH_SOURCES})
+  target_link_libraries(hzdhlip_bench PRIVATE hzdhlip_lib benchmark::benchmark benchmark::benchmark_main)
+endif()

@@ -1,0 +1,50 @@
+#include "hzdhlip/util/files.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip {
+
+void writeFileAtomic(const std::filesystem::path& path,
+                     const std::function<void(std::ostream&)>& write) {
+  namespace fs = std::filesystem;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir)) {
+    throw InputError(path.string() + ": directory '" + dir.string() + "' does not exist");
+  }
+  std::random_device rd;
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+  try {
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      if (!out) throw InputError(path.string() + ": cannot open for writing");
+      write(out);
+      out.flush();
+      if (!out) throw InputError(path.string() + ": write failed");
+    }
+    fs::rename(tmp, path);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+std::string readTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::filesystem::path dataDir() {
+  if (const char* env = std::getenv("HZDHLIP_DATA"); env && *env) return env;
+  return HZDHLIP_DATA_DIR;
+}
+
+}  // namespace hzdhlip
