@@ -12,7 +12,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HZDHLIP_BUILD_TESTS "Build the unit tests" ON)
 option(HZDHLIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
-find_package(mujoco REQUIRED)
+# Debian's mujocoConfig.cmake names include paths of packages it does not depend on
+# (libqhull_r), so the library is found directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_library(hzdhlip_mujoco INTERFACE)
+target_include_directories(hzdhlip_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(hzdhlip_mujoco INTERFACE ${MUJOCO_LIBRARY})
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -30,7 +36,7 @@ add_library(hzdhlip_lib ${HZDHLIP_SOURCES})
 target_include_directories(hzdhlip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(hzdhlip_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_DATA_DIR}")
 target_compile_options(hzdhlip_lib PRIVATE -Wall -Wextra)
-target_link_libraries(hzdhlip_lib PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
+target_link_libraries(hzdhlip_lib PUBLIC hzdhlip_mujoco Eigen3::Eigen yaml-cpp
                       nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT)
 set_target_properties(hzdhlip_lib PROPERTIES OUTPUT_NAME hzdhlip)
 
