@@ -1,0 +1,13 @@
+# ADAM for hzdhlip: what the MuJoCo model does not say. Keys: docs/robot-config.md.
+model: scene.xml
+torso_body: torso
+feet:
+  left: {site: left_foot, geom: left_foot_contact}
+  right: {site: right_foot, geom: right_foot_contact}
+mirror:
+  left_prefix: left_
+  right_prefix: right_
+  negate: [hip_yaw, hip_roll, shoulder_yaw]
+standing:
+  base: [0, 0, 0.6844, 0, 0, 0]
+  joints: {left_hip_pitch: -0.4, left_knee_pitch: 0.7, right_hip_pitch: -0.4, right_knee_pitch: 0.7}

@@ -1,0 +1,55 @@
+// What hzdhlip needs to know about a biped beyond its MuJoCo model: which sites are the
+// feet, which body is the torso, how left and right mirror, and a standing posture.
+// One YAML file per robot (data/models/adam/robot.yaml); every key in docs/robot-config.md.
+#pragma once
+
+#include <Eigen/Dense>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hzdhlip/dynamics/model.hpp"
+
+namespace hzdhlip {
+
+enum class Side { Left = 0, Right = 1 };
+inline Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
+inline const char* sideName(Side s) { return s == Side::Left ? "left" : "right"; }
+
+struct FootConfig {
+  std::string site;   // site at the contact point
+  std::string geom;   // contact geom (touchdown detection, fall detection)
+};
+
+struct RobotConfig {
+  std::filesystem::path file;          // where it was read from
+  std::filesystem::path model;         // MuJoCo scene (absolute, resolved against `file`)
+  std::string torso_body = "torso";
+  FootConfig feet[2];                  // indexed by Side
+  // Mirror (left/right relabelling): coordinate "left_X" <-> "right_X"; those whose suffix X
+  // is in `negate` change sign. The floating base's y, roll and yaw always change sign.
+  std::string left_prefix = "left_", right_prefix = "right_";
+  std::vector<std::string> negate;
+  // Standing posture: base [x y z roll pitch yaw] and joint angles by name (others 0).
+  Eigen::Matrix<double, 6, 1> standing_base = Eigen::Matrix<double, 6, 1>::Zero();
+  std::map<std::string, double> standing_joints;
+
+  const FootConfig& foot(Side s) const { return feet[static_cast<int>(s)]; }
+};
+
+// Reads and validates a robot file; errors name the file and the key.
+RobotConfig loadRobotConfig(const std::filesystem::path& file);
+
+// The bundled ADAM's robot file.
+std::filesystem::path defaultRobotConfigPath();
+
+// Signed permutation P (n x n) with q_mirror = P q (also for qd): swaps left/right
+// coordinates and negates the lateral ones. P * P = I. Throws InputError when a left
+// coordinate has no right partner.
+Eigen::MatrixXd mirrorMatrix(const dyn::Model& model, const RobotConfig& config);
+
+// The standing configuration q (n) from the config.
+Eigen::VectorXd standingPosture(const dyn::Model& model, const RobotConfig& config);
+
+}  // namespace hzdhlip
