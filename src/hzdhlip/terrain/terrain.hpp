@@ -1,0 +1,76 @@
+// Terrain for simulation scenarios: flat ground, a rough pile of mats, a slope, steps.
+//
+// The terrain is a set of static boxes added to the robot's scene file (the robot and its
+// floor, camera and keyframes are reused as they are). The controller never sees it: it
+// walks blind, as in the paper's rough-terrain experiment.
+//
+// rough: an unstructured pile of flat mats (the paper's rubber mats, 0.11 m high at most).
+//   `mats` rectangular mats of random side lengths in `mat_size`, random yaw and thickness in
+//   `mat_thickness`, centred uniformly in the region x in `region_x`, y in `region_y`, are
+//   dropped one after the other: each rests on the highest mat already under its footprint
+//   (sampled on a 5 x 5 grid) and is skipped if its top would exceed `max_height`. Each mat is
+//   modelled as a solid block from the ground to its top (no overhangs to catch a foot
+//   under). The same seed gives the same pile.
+// slope: a plane rising at `angle` [rad] (negative: descending) from x = `start`.
+// steps: `count` steps up of `height` and `depth` from x = `start`, then a landing.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Dense>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hzdhlip/model/mujoco_model.hpp"
+
+namespace hzdhlip {
+
+struct TerrainSpec {
+  enum class Type { Flat, Rough, Slope, Steps };
+  Type type = Type::Flat;
+  // rough
+  unsigned seed = 0;
+  double max_height = 0.11;                    // [m]
+  int mats = 60;
+  double mat_size[2] = {0.25, 0.6};            // side length range [m]
+  double mat_thickness[2] = {0.015, 0.04};     // [m]
+  double region_x[2] = {0.5, 4.5};             // [m]
+  double region_y[2] = {-0.8, 0.8};            // [m]
+  // slope
+  double angle = 0.0;                          // [rad]
+  // slope and steps
+  double start = 0.5;                          // [m]
+  // steps
+  double height = 0.03;                        // [m]
+  double depth = 0.4;                          // [m]
+  int count = 5;
+  double friction = 1.0;                       // sliding friction of the terrain geoms
+};
+
+// Parses a scenario's `terrain:` mapping. Errors name `where` and the key.
+TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where);
+const char* terrainTypeName(TerrainSpec::Type t);
+
+// One static box: centre, half sizes, yaw (about z) and pitch (about y) [rad].
+struct TerrainBox {
+  Eigen::Vector3d pos, half;
+  double yaw = 0, pitch = 0;
+};
+
+// The boxes of a terrain (empty for flat), reproducible from the spec.
+std::vector<TerrainBox> generateTerrain(const TerrainSpec& spec);
+
+// Height of the terrain's top surface at (x, y): the highest box top containing the point,
+// 0 for bare ground (boxes with pitch are treated as planes through their top face).
+double terrainHeight(const std::vector<TerrainBox>& boxes, double x, double y);
+
+// MJCF text of `scene_file` with the boxes added to its world body; include paths are
+// rewritten to be valid from `out_dir`.
+std::string sceneWithTerrain(const std::filesystem::path& scene_file, const std::vector<TerrainBox>& boxes,
+                             const std::filesystem::path& out_dir, double friction = 1.0);
+
+// Loads `scene_file` with the terrain of `spec` (the scene itself for flat ground).
+MjModelPtr loadSceneWithTerrain(const std::filesystem::path& scene_file, const TerrainSpec& spec);
+
+}  // namespace hzdhlip

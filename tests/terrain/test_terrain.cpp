@@ -1,0 +1,117 @@
+// Terrain generation: reproducibility, bounds, and the MuJoCo scene against our height model
+// (rays cast in MuJoCo hit the terrain where terrainHeight says it is).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/terrain/terrain.hpp"
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip {
+namespace {
+
+TerrainSpec rough(unsigned seed, double h = 0.11) {
+  TerrainSpec s;
+  s.type = TerrainSpec::Type::Rough;
+  s.seed = seed;
+  s.max_height = h;
+  return s;
+}
+
+// Height of the first static geom below (x, y) seen by a MuJoCo ray from z = 2.
+double rayHeight(const mjModel* m, mjData* d, double x, double y) {
+  const mjtNum pnt[3] = {x, y, 2.0}, vec[3] = {0, 0, -1};
+  int geom = -1;
+  const mjtNum dist = mj_ray(m, d, pnt, vec, nullptr, 1, -1, &geom);
+  return dist < 0 ? -1 : 2.0 - dist;
+}
+
+TEST(Terrain, RoughPileIsReproducibleAndBounded) {
+  const auto a = generateTerrain(rough(3)), b = generateTerrain(rough(3)), c = generateTerrain(rough(4));
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].pos, b[i].pos);
+  EXPECT_TRUE(a.size() != c.size() || a[0].pos != c[0].pos);
+  double top = 0;
+  for (const auto& box : a) {
+    top = std::max(top, box.pos.z() + box.half.z());
+    EXPECT_GE(box.pos.x(), 0.5);
+    EXPECT_LE(box.pos.x(), 4.5);
+  }
+  EXPECT_LE(top, 0.11 + 1e-12);
+  EXPECT_GT(top, 0.08) << "the pile should come close to its maximum height";
+  EXPECT_GT(a.size(), 20u);
+}
+
+TEST(Terrain, MujocoSceneMatchesTheHeightModel) {
+  for (const TerrainSpec& spec : {rough(7), [] {
+         TerrainSpec s;
+         s.type = TerrainSpec::Type::Slope;
+         s.angle = 0.1;
+         return s;
+       }(), [] {
+         TerrainSpec s;
+         s.type = TerrainSpec::Type::Steps;
+         s.height = 0.04;
+         return s;
+       }()}) {
+    auto m = loadSceneWithTerrain(defaultModelPath(), spec);
+    auto d = makeData(m.get());
+    mj_forward(m.get(), d.get());
+    const auto boxes = generateTerrain(spec);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> ux(1.0, 4.0), uy(-0.7, 0.7);
+    int checked = 0;
+    for (int k = 0; k < 200; ++k) {
+      const double x = ux(rng), y = uy(rng);
+      const double h = terrainHeight(boxes, x, y);
+      // Skip points within 2 mm of an edge, where a ray may graze either side.
+      bool edge = false;
+      for (double dx : {-2e-3, 2e-3})
+        for (double dy : {-2e-3, 2e-3}) edge |= std::abs(terrainHeight(boxes, x + dx, y + dy) - h) > 1e-9 && spec.type != TerrainSpec::Type::Slope;
+      if (edge) continue;
+      EXPECT_NEAR(rayHeight(m.get(), d.get(), x, y), h, 1e-6) << terrainTypeName(spec.type) << " at " << x << ", " << y;
+      ++checked;
+    }
+    EXPECT_GT(checked, 150);
+  }
+}
+
+TEST(Terrain, SlopeAndStepsHeights) {
+  TerrainSpec slope;
+  slope.type = TerrainSpec::Type::Slope;
+  slope.angle = 0.1;
+  slope.start = 0.5;
+  const auto s = generateTerrain(slope);
+  EXPECT_NEAR(terrainHeight(s, 0.2, 0), 0.0, 1e-12);
+  EXPECT_NEAR(terrainHeight(s, 1.5, 0), std::tan(0.1) * 1.0, 1e-9);
+  TerrainSpec steps;
+  steps.type = TerrainSpec::Type::Steps;
+  steps.height = 0.05;
+  steps.depth = 0.4;
+  steps.start = 1.0;
+  const auto st = generateTerrain(steps);
+  EXPECT_NEAR(terrainHeight(st, 0.9, 0), 0.0, 1e-12);
+  EXPECT_NEAR(terrainHeight(st, 1.2, 0), 0.05, 1e-12);
+  EXPECT_NEAR(terrainHeight(st, 1.6, 0), 0.10, 1e-12);
+}
+
+TEST(Terrain, ParseErrorsNameTheKey) {
+  auto expectError = [](const std::string& yaml, const std::string& needle) {
+    try {
+      parseTerrain(YAML::Load(yaml), "s.yaml");
+      FAIL() << yaml;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError("{type: lava}", "terrain.type");
+  expectError("{type: rough, max_height: -1}", "terrain.max_height");
+  expectError("{type: rough, angle: 0.1}", "unknown key 'angle'");
+  expectError("{seed: 1}", "missing key 'type'");
+  expectError("{type: slope, angle: 2}", "terrain.angle");
+  EXPECT_EQ(parseTerrain(YAML::Load("{type: rough, seed: 5, max_height: 0.08}"), "s").max_height, 0.08);
+}
+
+}  // namespace
+}  // namespace hzdhlip
