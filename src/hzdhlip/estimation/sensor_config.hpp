@@ -1,0 +1,33 @@
+// The scenario's `sensors:` mapping (used with `estimator: kalman`). Every key is optional;
+// defaults are a VectorNav VN-100 IMU and an Optitrack motion-capture system:
+//
+//   sensors:
+//     imu_rate: 800                 # [Hz]
+//     accel_noise_density: 1.4e-3   # [m/s^2/sqrt(Hz)]
+//     gyro_noise_density: 6.1e-5    # [rad/s/sqrt(Hz)]
+//     accel_bias: [0.03, -0.02, 0.04]   # [m/s^2]
+//     gyro_bias: [0.002, -0.003, 0.001] # [rad/s]
+//     orientation_noise: 2e-3       # IMU attitude [rad]
+//     imu_latency: 0.0              # [s]
+//     mocap_rate: 120               # [Hz]
+//     mocap_noise: 5e-4             # [m]
+//     mocap_latency: 0.01           # [s]
+//     encoder_noise: 2e-4           # [rad]
+//     imu_dropouts: [[5.0, 5.2]]    # windows [t0, t1) without samples
+//     mocap_dropouts: [[8.0, 8.5]]
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "hzdhlip/estimation/state_estimator.hpp"
+
+namespace hzdhlip::est {
+
+SensorSpec parseSensorSpec(const YAML::Node& node, const std::string& where);
+
+// Filter noise matched to the sensors (the filter knows the sensors' data sheet).
+EskfNoise noiseFor(const SensorSpec& spec);
+
+}  // namespace hzdhlip::est
