@@ -38,6 +38,10 @@ target_compile_definitions(hzdhlip_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_DATA_D
 target_compile_options(hzdhlip_lib PRIVATE -Wall -Wextra)
 target_link_libraries(hzdhlip_lib PUBLIC hzdhlip_mujoco Eigen3::Eigen yaml-cpp
                       nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT)
+# viz/ renders offscreen with MuJoCo's renderer, which needs a GL context from GLFW
+# (MuJoCo loads libGL itself at run time).
+find_package(glfw3 REQUIRED)
+target_link_libraries(hzdhlip_lib PUBLIC glfw)
 set_target_properties(hzdhlip_lib PROPERTIES OUTPUT_NAME hzdhlip)
 
 # The command-line tool: each app/cmd_*.cpp registers one subcommand.

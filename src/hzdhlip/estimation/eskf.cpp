@@ -79,9 +79,10 @@ void Eskf::propagate(double t, const Vec3& accel, const Vec3& gyro) {
   F.block<3, 3>(3, 9) = -R_ * dt;
   F.block<3, 3>(6, 6) = dR.transpose();
   F.block<3, 3>(6, 12) = -Mat3::Identity() * dt;
-  // Per-sample noise std values are quoted at 1 kHz; scale to the actual dt.
-  const double sa = noise_.accel_noise * std::sqrt(dt / 1e-3) * dt;
-  const double sg = noise_.gyro_noise * std::sqrt(dt / 1e-3) * dt;
+  // Per-sample noise std values are quoted at 1 kHz; a sample at rate 1/dt has std
+  // sigma_1k sqrt(1e-3 / dt) (white noise of constant density), integrated over dt.
+  const double sa = noise_.accel_noise * std::sqrt(1e-3 / dt) * dt;
+  const double sg = noise_.gyro_noise * std::sqrt(1e-3 / dt) * dt;
   Cov Q = Cov::Zero();
   Q.block<3, 3>(3, 3) = Mat3::Identity() * sa * sa;
   Q.block<3, 3>(6, 6) = Mat3::Identity() * sg * sg;
