@@ -1,0 +1,82 @@
+// Batch evaluation: a sweep is a base scenario and axes whose Cartesian product gives the
+// cells; each cell runs `repeats` times (seeds base_seed, base_seed + 1, ...). Format in
+// docs/scenario-format.md ("Sweeps"):
+//
+//   scenario: ../scenarios/push_lateral.yaml   # base scenario, relative to the sweep file
+//   repeats: 2
+//   axes:
+//     - {name: force_y, key: pushes.0.force.1, values: [40, 60, 80]}
+//     - {name: push_t,  key: pushes.0.t,       values: [6.0, 6.06, 6.12, 6.18]}
+//
+// `key` is a dotted path into the scenario's YAML (list entries by index). A run succeeds
+// when the robot does not fall and recovers from every push.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hzdhlip::eval {
+
+struct Axis {
+  std::string name, key;
+  std::vector<YAML::Node> values;
+};
+
+struct Sweep {
+  std::string name;                 // sweep file, for messages
+  YAML::Node base;                  // the base scenario's YAML
+  std::string base_name;
+  int repeats = 1;
+  std::vector<Axis> axes;
+};
+
+// One run of one cell.
+struct RunSpec {
+  int cell = 0, repeat = 0;
+  std::vector<std::string> labels;  // the cell's axis values, as text
+  std::string scenario_yaml;        // the scenario to run
+  std::string scenario_name;        // for messages: "sweep.yaml[cell 3, repeat 1]"
+};
+
+struct RunOutcome {
+  bool ok = true;                   // false: the run itself failed (error message)
+  std::string error;
+  bool fell = false;
+  int pushes = 0, recovered = 0;
+  int max_recovery_steps = 0;       // over the recovered pushes
+  double vx_rmse = 0;
+  bool success() const { return ok && !fell && recovered == pushes; }
+};
+
+struct CellSummary {
+  std::vector<std::string> labels;
+  int runs = 0, successes = 0, falls = 0, errors = 0;
+  double success_rate = 0;
+  double mean_recovery_steps = 0;   // over recovered pushes
+  int max_recovery_steps = 0;
+};
+
+Sweep loadSweep(const std::filesystem::path& file);
+Sweep parseSweep(const std::string& yaml, const std::string& name, const std::filesystem::path& dir);
+
+// Sets `value` at a dotted path of `root` (maps by key, sequences by index); InputError
+// naming the path when it does not exist.
+void setPath(YAML::Node root, const std::string& path, const YAML::Node& value, const std::string& where);
+
+// All runs of the sweep, cell-major.
+std::vector<RunSpec> expand(const Sweep& sweep);
+
+// Runs `run` on every spec in up to `jobs` worker processes (fork), with a progress bar on
+// stderr, and returns the outcomes in spec order. A worker that crashes gives an outcome
+// with ok = false instead of taking the sweep down.
+std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
+                               const std::function<RunOutcome(const RunSpec&)>& run, bool progress = true);
+
+std::vector<CellSummary> summarise(const Sweep& sweep, const std::vector<RunSpec>& specs,
+                                   const std::vector<RunOutcome>& outcomes);
+
+}  // namespace hzdhlip::eval

@@ -1,0 +1,81 @@
+// Sweeps: parsing, expansion into runs, the process pool and the summary.
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "hzdhlip/eval/sweep.hpp"
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip::eval {
+namespace {
+
+const char* kSweep = R"(
+scenario:
+  duration: 4.0
+  seed: 10
+  pushes:
+    - {t: 2.0, force: [0, 60, 0], duration: 0.1}
+repeats: 2
+axes:
+  - {name: fy, key: pushes.0.force.1, values: [40, 80, 120]}
+  - {name: t, key: pushes.0.t, values: [2.0, 2.1]}
+)";
+
+TEST(Sweep, ExpandsTheCartesianProductWithSeeds) {
+  const Sweep s = parseSweep(kSweep, "sweep.yaml", ".");
+  const auto specs = expand(s);
+  ASSERT_EQ(specs.size(), 3u * 2u * 2u);
+  // Cell-major, last axis fastest; repeats change the seed.
+  const YAML::Node first = YAML::Load(specs[0].scenario_yaml);
+  EXPECT_EQ(first["pushes"][0]["force"][1].as<double>(), 40);
+  EXPECT_EQ(first["pushes"][0]["t"].as<double>(), 2.0);
+  EXPECT_EQ(first["seed"].as<int>(), 10);
+  const YAML::Node second = YAML::Load(specs[1].scenario_yaml);
+  EXPECT_EQ(second["seed"].as<int>(), 11);
+  const YAML::Node third = YAML::Load(specs[2].scenario_yaml);
+  EXPECT_EQ(third["pushes"][0]["t"].as<double>(), 2.1);
+  const YAML::Node last = YAML::Load(specs.back().scenario_yaml);
+  EXPECT_EQ(last["pushes"][0]["force"][1].as<double>(), 120);
+  EXPECT_EQ(specs.back().labels, (std::vector<std::string>{"120", "2.1"}));
+  // The base is untouched.
+  EXPECT_EQ(s.base["pushes"][0]["force"][1].as<double>(), 60);
+}
+
+TEST(Sweep, BadPathsAndKeysAreErrors) {
+  EXPECT_THROW(parseSweep("scenario: {duration: 1}\naxes: [{key: pushes.0.t, values: [1]}]\n", "s", "."), InputError);
+  EXPECT_THROW(parseSweep("scenario: {duration: 1}\nbogus: 1\n", "s", "."), InputError);
+  EXPECT_THROW(parseSweep("axes: []\n", "s", "."), InputError);
+  EXPECT_THROW(parseSweep("scenario: missing.yaml\n", "s", "/nonexistent"), InputError);
+  EXPECT_THROW(parseSweep("scenario: {pushes: [{t: 1}]}\naxes: [{key: pushes.3.t, values: [1]}]\n", "s", "."), InputError);
+}
+
+TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {
+  const Sweep s = parseSweep(kSweep, "sweep.yaml", ".");
+  const auto specs = expand(s);
+  // A stand-in for the simulation that depends on the run's scenario: "falls" above 100 N,
+  // recovers in a number of steps given by the force, and crashes (SIGSEGV) on one run.
+  auto fake = [](const RunSpec& spec) {
+    const YAML::Node sc = YAML::Load(spec.scenario_yaml);
+    const double f = sc["pushes"][0]["force"][1].as<double>();
+    if (spec.cell == 3 && spec.repeat == 1) std::raise(SIGSEGV);
+    RunOutcome o;
+    o.pushes = 1;
+    o.fell = f > 100;
+    o.recovered = o.fell ? 0 : 1;
+    o.max_recovery_steps = static_cast<int>(f / 20);
+    return o;
+  };
+  const auto outcomes = runAll(specs, 3, fake, false);
+  ASSERT_EQ(outcomes.size(), specs.size());
+  const auto cells = summarise(s, specs, outcomes);
+  ASSERT_EQ(cells.size(), 6u);
+  EXPECT_DOUBLE_EQ(cells[0].success_rate, 1.0);  // 40 N
+  EXPECT_EQ(cells[0].max_recovery_steps, 2);
+  EXPECT_EQ(cells[3].errors, 1);                 // 80 N at t = 2.1: one crashed run
+  EXPECT_DOUBLE_EQ(cells[3].success_rate, 0.5);
+  EXPECT_DOUBLE_EQ(cells[4].success_rate, 0.0);  // 120 N: falls
+  EXPECT_EQ(cells[4].falls, 2);
+}
+
+}  // namespace
+}  // namespace hzdhlip::eval
