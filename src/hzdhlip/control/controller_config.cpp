@@ -1,0 +1,155 @@
+#include "hzdhlip/control/controller_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/files.hpp"
+
+namespace hzdhlip::control {
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void require(bool ok, const std::string& key, const std::string& what, double got) {
+  if (!ok) throw InputError("controller config: key '" + key + "': expected " + what + ", got " + num(got));
+}
+
+double readDouble(const YAML::Node& n, const std::string& where) {
+  try {
+    const double x = n.as<double>();
+    if (!std::isfinite(x)) throw InputError(where + ": expected a finite number");
+    return x;
+  } catch (const YAML::Exception&) {
+    throw InputError(where + ": expected a number");
+  }
+}
+
+JointGain readGain(const YAML::Node& n, const std::string& where) {
+  if (!n.IsSequence() || n.size() != 2) throw InputError(where + ": expected [kp, kd]");
+  return {readDouble(n[0], where), readDouble(n[1], where)};
+}
+
+}  // namespace
+
+void ControllerConfig::validate() const {
+  require(gain == "deadbeat" || gain == "lqr", "gain", "'deadbeat' or 'lqr'", 0);
+  require(lqr_R > 0, "lqr.R", "a positive number", lqr_R);
+  require(step_filter_time >= 0, "step_filter_time", "a number >= 0", step_filter_time);
+  require(step_x_max > 0, "step_x_max", "a positive number", step_x_max);
+  require(step_y_min >= 0, "step_y_min", "a number >= 0", step_y_min);
+  require(step_y_max > step_y_min, "step_y_max", "a number > step_y_min", step_y_max);
+  require(min_phase > 0 && min_phase < 1, "min_phase", "a number in (0, 1)", min_phase);
+  require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
+  require(touchdown_height >= 0, "touchdown_height", "a number >= 0", touchdown_height);
+  require(ik_iterations >= 1 && ik_iterations <= 50, "ik_iterations", "an integer in 1..50", ik_iterations);
+  require(ik_damping >= 0, "ik_damping", "a number >= 0", ik_damping);
+  require(safe_damping >= 0, "safe_damping", "a number >= 0", safe_damping);
+  require(yaw_rate_max > 0, "yaw_rate_max", "a positive number", yaw_rate_max);
+  require(vy_max >= 0, "vy_max", "a number >= 0", vy_max);
+  require(default_gain.kp >= 0 && default_gain.kd >= 0, "default_gain", "gains >= 0", default_gain.kp);
+  for (const auto* gains : {&stance_gains, &swing_gains}) {
+    for (const auto& [name, g] : *gains) {
+      require(g.kp >= 0 && g.kd >= 0, (gains == &stance_gains ? "stance_gains." : "swing_gains.") + name,
+              "gains >= 0", g.kp < 0 ? g.kp : g.kd);
+    }
+  }
+}
+
+ControllerConfig defaultControllerConfig() {
+  ControllerConfig c;
+  c.stance_gains = {{"hip_yaw", {60, 1.5}}, {"hip_roll", {250, 4}}, {"hip_pitch", {250, 4}}, {"knee_pitch", {250, 4}}};
+  c.swing_gains = {{"hip_yaw", {60, 1.5}}, {"hip_roll", {150, 3}}, {"hip_pitch", {150, 3}}, {"knee_pitch", {150, 3}}};
+  c.default_gain = {40, 1.0};
+  return c;
+}
+
+ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
+  const std::string f = file.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(f);
+  } catch (const YAML::BadFile&) {
+    throw InputError(f + ": cannot open controller config");
+  } catch (const YAML::Exception& e) {
+    throw InputError(f + ": " + e.what());
+  }
+  ControllerConfig c = defaultControllerConfig();
+  if (root.IsNull()) return c;
+  if (!root.IsMap()) throw InputError(f + ": expected a mapping at the top level");
+  auto key = [&](const std::string& k) { return f + ": key '" + k + "'"; };
+  auto dbl = [&](const YAML::Node& n, const std::string& k) { return readDouble(n, key(k)); };
+  try {
+    for (const auto& kv : root) {
+      const std::string k = kv.first.as<std::string>();
+      const YAML::Node& v = kv.second;
+      if (k == "gain") {
+        c.gain = v.as<std::string>();
+      } else if (k == "lqr") {
+        for (const auto& e : v) {
+          const std::string sk = e.first.as<std::string>();
+          if (sk == "Q") {
+            if (!v["Q"].IsSequence() || v["Q"].size() != 2) throw InputError(key("lqr.Q") + ": expected [q_p, q_v] (diagonal)");
+            c.lqr_Q.setZero();
+            c.lqr_Q(0, 0) = dbl(v["Q"][0], "lqr.Q");
+            c.lqr_Q(1, 1) = dbl(v["Q"][1], "lqr.Q");
+          } else if (sk == "R") {
+            c.lqr_R = dbl(e.second, "lqr.R");
+          } else {
+            throw InputError(f + ": unknown key 'lqr." + sk + "'");
+          }
+        }
+      } else if (k == "step_width") c.step_width = dbl(v, k);
+      else if (k == "step_filter_time") c.step_filter_time = dbl(v, k);
+      else if (k == "step_x_max") c.step_x_max = dbl(v, k);
+      else if (k == "step_y_min") c.step_y_min = dbl(v, k);
+      else if (k == "step_y_max") c.step_y_max = dbl(v, k);
+      else if (k == "com_height_for_hlip") c.com_height_for_hlip = dbl(v, k);
+      else if (k == "min_phase") c.min_phase = dbl(v, k);
+      else if (k == "max_phase") c.max_phase = dbl(v, k);
+      else if (k == "touchdown_height") c.touchdown_height = dbl(v, k);
+      else if (k == "swing_z_offset") c.swing_z_offset = dbl(v, k);
+      else if (k == "torso_pitch_offset") c.torso_pitch_offset = dbl(v, k);
+      else if (k == "ik_iterations") {
+        const double x = dbl(v, k);
+        if (x != std::floor(x)) throw InputError(key(k) + ": expected an integer, got " + num(x));
+        c.ik_iterations = static_cast<int>(x);
+      } else if (k == "ik_damping") c.ik_damping = dbl(v, k);
+      else if (k == "gravity_compensation") c.gravity_compensation = v.as<bool>();
+      else if (k == "torque_limit") c.torque_limit = dbl(v, k);
+      else if (k == "safe_damping") c.safe_damping = dbl(v, k);
+      else if (k == "yaw_rate_max") c.yaw_rate_max = dbl(v, k);
+      else if (k == "vy_max") c.vy_max = dbl(v, k);
+      else if (k == "default_gain") c.default_gain = readGain(v, key(k));
+      else if (k == "stance_gains" || k == "swing_gains") {
+        auto& m = k == "stance_gains" ? c.stance_gains : c.swing_gains;
+        if (!v.IsMap()) throw InputError(key(k) + ": expected a mapping joint-suffix: [kp, kd]");
+        for (const auto& e : v) {
+          const std::string j = e.first.as<std::string>();
+          m[j] = readGain(e.second, key(k + "." + j));
+        }
+      } else {
+        throw InputError(f + ": unknown key '" + k + "'");
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(f + ": " + e.what());
+  }
+  try {
+    c.validate();
+  } catch (const InputError& e) {
+    throw InputError(f + ": " + e.what());
+  }
+  return c;
+}
+
+std::filesystem::path defaultControllerConfigPath() { return dataDir() / "control" / "adam.yaml"; }
+
+}  // namespace hzdhlip::control

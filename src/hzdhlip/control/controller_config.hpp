@@ -1,0 +1,67 @@
+// Controller settings: gains, step-width, step-length filter and bounds, IK, touchdown.
+// Read from YAML (data/control/adam.yaml is the bundled default); every key is documented
+// in docs/controller.md. Units: m, s, rad, N m.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace hzdhlip::control {
+
+struct JointGain {
+  double kp = 0;  // [N m / rad]
+  double kd = 0;  // [N m s / rad]
+};
+
+struct ControllerConfig {
+  // --- H-LIP stepping (eq:hlip_step_controller) --------------------------------------
+  std::string gain = "deadbeat";      // "deadbeat" or "lqr"
+  Eigen::Matrix2d lqr_Q = Eigen::Matrix2d::Identity();
+  double lqr_R = 1.0;
+  double step_width = -1;             // W [m]; < 0: the gait's step_width
+  double step_filter_time = 0.01;     // time constant of the step-length low-pass [s]; 0 = off
+  double step_x_max = 0.25;           // |ℓ_x| bound [m]
+  double step_y_min = 0.08;           // lateral foot distance bounds: the swing foot lands at
+  double step_y_max = 0.35;           //   least / at most this far to its own side [m]
+  double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
+  // --- Timing and touchdown --------------------------------------------------------------
+  double min_phase = 0.6;             // touchdown accepted only for τ ≥ min_phase
+  double max_phase = 1.25;            // time-based fallback: switch stance at τ ≥ max_phase
+  double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
+                                      //   is this low above the stance foot and descending [m]
+  // --- Outputs ---------------------------------------------------------------------------
+  double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
+  double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
+  // --- Inverse kinematics ----------------------------------------------------------------
+  int ik_iterations = 2;              // Newton iterations per tick (from the measured q)
+  double ik_damping = 1e-3;           // μ of the damped least squares
+  // --- Joint PD + feedforward ------------------------------------------------------------
+  // Gains by joint-name suffix (the part after left_/right_), separately for the stance
+  // and the swing leg where that matters; joints not listed use `default_gain`.
+  std::map<std::string, JointGain> stance_gains;
+  std::map<std::string, JointGain> swing_gains;
+  JointGain default_gain{40.0, 1.0};
+  bool gravity_compensation = true;   // add G(q) with the stance foot carrying the weight
+  double torque_limit = -1;           // [N m]; < 0: the model's actuator bounds
+  double safe_damping = 1.0;          // safe stop: τ = −safe_damping q̇ [N m s / rad]
+  // --- Command ---------------------------------------------------------------------------
+  double yaw_rate_max = 1.0;          // |commanded yaw rate| bound [rad/s]
+  double vy_max = 0.4;                // |commanded v_y| bound [m/s]
+
+  // Throws InputError naming the key for a value out of range.
+  void validate() const;
+};
+
+// The built-in defaults, tuned for ADAM (identical to data/control/adam.yaml).
+ControllerConfig defaultControllerConfig();
+
+// Reads a YAML file; unknown keys and bad values are InputErrors naming the file and key.
+// Keys that are absent keep their defaultControllerConfig() value.
+ControllerConfig loadControllerConfig(const std::filesystem::path& file);
+
+// The bundled default file.
+std::filesystem::path defaultControllerConfigPath();
+
+}  // namespace hzdhlip::control

@@ -1,0 +1,150 @@
+#include "hzdhlip/control/gait_synth.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "hzdhlip/control/ik.hpp"
+#include "hzdhlip/dynamics/algorithms.hpp"
+#include "hzdhlip/gait/bezier.hpp"
+#include "hzdhlip/hlip/hlip.hpp"
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip::control {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx, const SynthParams& sp) {
+  if (!(sp.period > 0) || !(sp.z0 > 0) || !(sp.step_width >= 0) || sp.nodes < 2) {
+    throw InputError("synthesiseGait: expected period > 0, z0 > 0, step_width >= 0 and nodes >= 2");
+  }
+  const int n = model.n;
+  int base = -1;
+  for (const auto& jm : model.joints) if (jm.free) base = jm.q_index;
+  if (base < 0) throw InputError("synthesiseGait: the model has no floating base");
+
+  Gait g;
+  g.model = sp.model_name;
+  g.coordinates = model.coordinate_names;
+  g.actuators = model.actuator_names;
+  g.vx = vx;
+  g.vy = 0;
+  g.period = sp.period;
+  g.step_width = sp.step_width;
+  g.z0 = sp.z0;
+  g.stance = "left";
+  g.solver.status = "synthetic";
+
+  // H-LIP orbits: P1 sagittal at vx, P2 frontal (left stance) at vy = 0.
+  HlipParams hp;
+  hp.z0 = sp.z0;
+  hp.t_ssp = sp.period;
+  const Hlip hl(hp);
+  const HlipOrbitState p1 = hl.orbitP1(vx);
+  const HlipOrbitState p2 = hl.orbitP2(0.0, sp.step_width).left;
+  const double l = p1.u;
+  const double W = sp.step_width;
+  const double c = 1.6 * sp.clearance;  // apex = c (C(5,2) + C(5,3)) / 2^5 = 0.625 c
+  const double d = sp.touchdown_depth;
+
+  // Outputs (left stance).
+  g.outputs.push_back({"com_z", std::vector<double>(6, sp.z0)});
+  g.outputs.push_back({"torso_roll", std::vector<double>(6, 0.0)});
+  g.outputs.push_back({"torso_pitch", std::vector<double>(6, 0.0)});
+  g.outputs.push_back({"torso_yaw", std::vector<double>(6, 0.0)});
+  g.outputs.push_back({"swing_x", {-l, -l, -l, l, l, l}});
+  g.outputs.push_back({"swing_y", std::vector<double>(6, -W)});
+  g.outputs.push_back({"swing_z", {0, 0, c, c, 0, -d}});
+  const Eigen::VectorXd q_stand = standingPosture(model, robot);
+  std::vector<int> joint_tasks;
+  for (const auto& jm : model.joints) {
+    if (jm.free) continue;
+    const std::string& name = model.coordinate_names[jm.q_index];
+    bool ik_joint = false;
+    for (const auto& s : sp.ik_joints) ik_joint |= endsWith(name, s);
+    if (ik_joint) continue;
+    g.outputs.push_back({name, std::vector<double>(6, q_stand[jm.q_index])});
+    joint_tasks.push_back(jm.q_index);
+  }
+
+  // Nodes: IK of the outputs with the COM on the H-LIP orbit.
+  TaskIk ik(model, robot, joint_tasks);
+  IkTargets tg = ik.makeTargets();
+  IkRates rt = ik.makeTargets();
+  tg.stance = rt.stance = Side::Left;
+  const int N = sp.nodes;
+  g.time.resize(N);
+  g.q.resize(N, n);
+  g.qd.resize(N, n);
+  g.torque.resize(N, model.nu);
+  g.com.resize(N, 3);
+  g.com_vel.resize(N, 3);
+  // Initial guess: standing, shifted so that the left foot is at the origin.
+  Eigen::VectorXd q = q_stand;
+  dyn::Data<double> data(model);
+  const dyn::Frame& lf = model.site(robot.foot(Side::Left).site);
+  dyn::forwardKinematics(model, data, q);
+  q.segment<3>(base) -= dyn::framePosition(data, lf);
+  Eigen::VectorXd qd(n), G(n), zeros = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd Jst(3, n), Jr(3, n);
+  for (int k = 0; k < N; ++k) {
+    const double tau = static_cast<double>(k) / (N - 1);
+    const double t = tau * sp.period;
+    const Eigen::Vector2d sx = hl.flow(p1.p, p1.v, t - sp.period);
+    const Eigen::Vector2d sy = hl.flow(p2.p, p2.v, t - sp.period);
+    const auto& o = g.outputs;
+    tg.stance_foot.setZero();
+    tg.swing_foot = {bezier(o[4].coeffs, tau), bezier(o[5].coeffs, tau), bezier(o[6].coeffs, tau)};
+    tg.com = {sx[0], sy[0], sp.z0};
+    tg.torso_rpy.setZero();
+    for (size_t j = 0; j < joint_tasks.size(); ++j) tg.joints[j] = q_stand[joint_tasks[j]];
+    const IkResult res = ik.solve(tg, q, 100, 1e-6, 1e-10);
+    if (!(res.residual < 1e-6)) {
+      throw SolveError("synthesiseGait: vx = " + std::to_string(vx) + ": IK did not converge at node " +
+                       std::to_string(k) + " (residual " + std::to_string(res.residual) + ")");
+    }
+    rt.stance_foot.setZero();
+    rt.swing_foot = {bezierDerivative(o[4].coeffs, tau, 1), bezierDerivative(o[5].coeffs, tau, 1),
+                     bezierDerivative(o[6].coeffs, tau, 1)};
+    rt.swing_foot /= sp.period;
+    rt.com = {sx[1], sy[1], 0.0};
+    rt.torso_rpy.setZero();
+    rt.joints.setZero();
+    ik.velocities(q, rt, qd, 1e-8);
+    // Gravity compensation with the weight on the stance foot.
+    dyn::inverseDynamics(model, data, q, zeros, zeros, G, true);
+    dyn::frameJacobian(model, data, lf, Jst, Jr);
+    const Eigen::Matrix<double, 3, 6> Jb = Jst.middleCols<6>(base);
+    const Eigen::Vector3d f = (Jb * Jb.transpose()).ldlt().solve(Jb * G.segment<6>(base));
+    const Eigen::VectorXd tau_c = G - Jst.transpose() * f;
+    for (int a = 0; a < model.nu; ++a) {
+      Eigen::Index ci;
+      model.actuation.col(a).cwiseAbs().maxCoeff(&ci);
+      g.torque(k, a) = tau_c[ci] / model.actuation(ci, a);
+    }
+    dyn::forwardKinematics(model, data, q);
+    dyn::forwardVelocity(model, data, qd);
+    g.time[k] = t;
+    g.q.row(k) = q.transpose();
+    g.qd.row(k) = qd.transpose();
+    g.com.row(k) = dyn::comPosition(model, data).transpose();
+    g.com_vel.row(k) = dyn::comVelocity(model, data).transpose();
+  }
+  g.q_minus = g.q.row(N - 1).transpose();
+  g.qd_minus = g.qd.row(N - 1).transpose();
+  return g;
+}
+
+GaitLibrary synthesiseLibrary(const dyn::Model& model, const RobotConfig& robot, const std::vector<double>& vx,
+                              const SynthParams& params) {
+  GaitLibrary lib;
+  lib.model = params.model_name;
+  for (double v : vx) lib.gaits.push_back(synthesiseGait(model, robot, v, params));
+  return lib;
+}
+
+}  // namespace hzdhlip::control

@@ -1,0 +1,283 @@
+#include "hzdhlip/sim/simulator.hpp"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <iterator>
+
+#include "hzdhlip/control/controller.hpp"
+#include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/files.hpp"
+
+namespace hzdhlip::sim {
+
+std::filesystem::path defaultLibraryPath() {
+  // The HZD library once it is generated; until then the synthetic stand-in.
+  const auto hzd = dataDir() / "gaits" / "library.yaml";
+  if (std::filesystem::exists(hzd)) return hzd;
+  return dataDir() / "gaits" / "synthetic_library.yaml";
+}
+
+SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesystem::path& robot_file,
+                      const std::filesystem::path& library_file, const std::filesystem::path& controller_file) {
+  SimSetup s;
+  s.robot = loadRobotConfig(robot_file.empty() ? defaultRobotConfigPath() : robot_file);
+  s.mj = loadMujocoModel(model_file.empty() ? s.robot.model : model_file);
+  s.model = dyn::buildModel(s.mj.get());
+  s.library = loadGaitLibrary(library_file.empty() ? defaultLibraryPath() : library_file);
+  s.controller = controller_file.empty() ? control::loadControllerConfig(control::defaultControllerConfigPath())
+                                         : control::loadControllerConfig(controller_file);
+  return s;
+}
+
+namespace {
+
+// Trailing moving average over a fixed number of samples.
+struct MovingAverage {
+  std::vector<double> buf;
+  size_t next = 0, count = 0;
+  double sum = 0;
+  explicit MovingAverage(size_t n) : buf(std::max<size_t>(n, 1), 0.0) {}
+  void push(double x) {
+    if (count == buf.size()) sum -= buf[next];
+    else ++count;
+    buf[next] = x;
+    sum += x;
+    next = (next + 1) % buf.size();
+  }
+  bool full() const { return count == buf.size(); }
+  double mean() const { return count ? sum / count : 0.0; }
+};
+
+}  // namespace
+
+SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& opt) {
+  const mjModel* m = setup.mj.get();
+  const dyn::Model& model = setup.model;
+  MjDataPtr dptr = makeData(m);
+  mjData* d = dptr.get();
+  SimResult res;
+
+  // Physics steps per control tick.
+  const double ratio = 1.0 / (sc.control_rate * m->opt.timestep);
+  const int n_sub = static_cast<int>(std::lround(ratio));
+  if (n_sub < 1 || std::abs(ratio - n_sub) > 1e-6) {
+    throw InputError(sc.name + ": key 'control_rate': expected a divisor of the physics rate " +
+                     std::to_string(1.0 / m->opt.timestep) + " Hz, got " + std::to_string(sc.control_rate));
+  }
+  const double dt_ctl = n_sub * m->opt.timestep;
+
+  // Start: standing, the lower foot on the floor.
+  int base_qadr = -1, base_dadr = -1;
+  for (const auto& jm : model.joints) {
+    if (jm.free) {
+      base_qadr = jm.qpos_adr;
+      base_dadr = jm.dof_adr;
+    }
+  }
+  if (base_qadr < 0) throw InputError("simulate: the model has no floating base (free joint)");
+  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
+  if (key >= 0) {
+    mj_resetDataKeyframe(m, d, key);
+  } else {
+    mj_resetData(m, d);
+    Eigen::VectorXd q0 = standingPosture(model, setup.robot), qd0 = Eigen::VectorXd::Zero(model.n);
+    dyn::toMujoco(model, q0, qd0, d->qpos, d->qvel);
+  }
+  mj_forward(m, d);
+  int foot_site[2], foot_geom[2];
+  for (int s = 0; s < 2; ++s) {
+    const auto& f = setup.robot.foot(static_cast<Side>(s));
+    foot_site[s] = mj_name2id(m, mjOBJ_SITE, f.site.c_str());
+    foot_geom[s] = mj_name2id(m, mjOBJ_GEOM, f.geom.c_str());
+    if (foot_site[s] < 0 || foot_geom[s] < 0) {
+      throw InputError(setup.robot.file.string() + ": foot site '" + f.site + "' or geom '" + f.geom +
+                       "' not in the MuJoCo model");
+    }
+  }
+  {
+    const double zmin = std::min(d->site_xpos[3 * foot_site[0] + 2], d->site_xpos[3 * foot_site[1] + 2]);
+    d->qpos[base_qadr + 2] -= zmin;
+    mj_forward(m, d);
+  }
+  const int torso = mj_name2id(m, mjOBJ_BODY, setup.robot.torso_body.c_str());
+  if (torso < 0) throw InputError(setup.robot.file.string() + ": torso body '" + setup.robot.torso_body + "' not in the model");
+  std::vector<int> push_body(sc.pushes.size(), torso);
+  for (size_t i = 0; i < sc.pushes.size(); ++i) {
+    if (sc.pushes[i].body.empty()) continue;
+    push_body[i] = mj_name2id(m, mjOBJ_BODY, sc.pushes[i].body.c_str());
+    if (push_body[i] < 0) {
+      throw InputError(sc.name + ": key 'pushes[" + std::to_string(i) + "].body': no body '" + sc.pushes[i].body + "'");
+    }
+  }
+
+  control::Controller ctl(model, setup.robot, setup.library, setup.controller);
+  control::RobotState state;
+  state.q.resize(model.n);
+  state.qd.resize(model.n);
+  state.contact_known = true;
+  Eigen::VectorXd torque(model.nu);
+
+  auto readState = [&]() {
+    state.t = d->time;
+    dyn::fromMujoco(model, d->qpos, d->qvel, state.q, state.qd);
+    state.contact[0] = state.contact[1] = false;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      for (int s = 0; s < 2; ++s) {
+        if (c.geom1 == foot_geom[s] || c.geom2 == foot_geom[s]) state.contact[s] = true;
+      }
+    }
+  };
+  // Fall: a robot geom other than the feet touches anything, or the torso is too low.
+  auto checkFall = [&]() -> bool {
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      for (int g : {c.geom1, c.geom2}) {
+        if (m->geom_bodyid[g] == 0 || g == foot_geom[0] || g == foot_geom[1]) continue;
+        const char* nm = mj_id2name(m, mjOBJ_GEOM, g);
+        res.fall_reason = fmt::format("geom '{}' touched the ground at t = {:.3f} s", nm ? nm : "?", d->time);
+        return true;
+      }
+    }
+    if (d->xpos[3 * torso + 2] < sc.fall_height) {
+      res.fall_reason = fmt::format("torso below {:.2f} m at t = {:.3f} s", sc.fall_height, d->time);
+      return true;
+    }
+    return false;
+  };
+
+  readState();
+  ctl.reset(state);
+  const control::ControllerStatus& st = ctl.status();
+
+  // Metrics: velocities averaged over one step period (heading frame) against the command
+  // half a window earlier (the centre of the window).
+  const double T = setup.library.gaits.front().period;
+  const size_t win = static_cast<size_t>(std::lround(T / dt_ctl));
+  MovingAverage avx(win), avy(win), ayaw(win);
+  double se_vx = 0, se_vy = 0, se_yaw = 0;
+  long n_se = 0;
+  // Push recovery bookkeeping.
+  res.pushes.resize(sc.pushes.size());
+  for (size_t i = 0; i < sc.pushes.size(); ++i) res.pushes[i].t = sc.pushes[i].t;
+  int push_active = -1, push_steps = 0, last_steps = 0;
+  bool prev_good = false;
+
+  std::string log;
+  if (!opt.log.empty()) {
+    log.reserve(static_cast<size_t>(sc.duration * sc.control_rate * 400));
+    log += "t,cmd_vx,cmd_vy,cmd_yaw_rate,stance,steps,tau,stance_foot_x,stance_foot_y,stance_foot_z,heading,"
+           "com_x,com_y,com_vx,com_vy,pre_p_x,pre_p_y,pre_v_x,pre_v_y,nom_p_x,nom_p_y,nom_v_x,nom_v_y,"
+           "step_nom_x,step_nom_y,step_raw_x,step_raw_y,step_x,step_y,gait_vx,swing_ref_x,swing_ref_y,"
+           "swing_ref_z,swing_x,swing_y,swing_z,torso_z,fx,fy,fz\n";
+  }
+
+  double ctl_sum = 0, ctl_max = 0;
+  long ticks = 0;
+  double next_progress = 5.0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  while (d->time < sc.duration - 1e-9) {
+    readState();
+    const control::Command cmd = sc.commandAt(d->time);
+    const auto c0 = std::chrono::steady_clock::now();
+    ctl.update(state, cmd, torque);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count();
+    ctl_sum += us;
+    ctl_max = std::max(ctl_max, us);
+    ++ticks;
+    if (st.safe_stop) res.safe_stop = true;
+    for (int a = 0; a < m->nu; ++a) d->ctrl[a] = torque[a];
+
+    // Pushes (world-frame force at the body's COM).
+    Eigen::Vector3d fsum = Eigen::Vector3d::Zero();
+    for (int b = 0; b < m->nbody; ++b) for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * b + k] = 0;
+    for (size_t i = 0; i < sc.pushes.size(); ++i) {
+      const Push& p = sc.pushes[i];
+      if (d->time >= p.t - 1e-9 && d->time < p.t + p.duration - 1e-9) {
+        for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * push_body[i] + k] += p.force[k];
+        fsum += p.force;
+        if (push_active != static_cast<int>(i)) {
+          push_active = static_cast<int>(i);
+          push_steps = 0;
+          prev_good = false;
+        }
+      }
+    }
+
+    // Metrics on the tick's measurements.
+    // World yaw rate of the torso (the free joint's qvel[3..5] is in the body frame).
+    const double* R = d->xmat + 9 * torso;
+    const double* w = d->qvel + base_dadr + 3;
+    const double wz = R[6] * w[0] + R[7] * w[1] + R[8] * w[2];
+    avx.push(st.com_vel.x());
+    avy.push(st.com_vel.y());
+    ayaw.push(wz);
+    if (avx.full()) {
+      res.distance += std::hypot(avx.mean(), avy.mean()) * dt_ctl;
+      const double tc = d->time - 0.5 * win * dt_ctl;
+      if (tc >= sc.metrics_start) {
+        const control::Command ref = sc.commandAt(tc);
+        se_vx += std::pow(avx.mean() - ref.vx, 2);
+        se_vy += std::pow(avy.mean() - ref.vy, 2);
+        se_yaw += std::pow(ayaw.mean() - ref.yaw_rate, 2);
+        ++n_se;
+      }
+    }
+    if (st.steps != last_steps) {
+      last_steps = st.steps;
+      if (push_active >= 0 && !res.pushes[push_active].recovered) {
+        ++push_steps;
+        const Eigen::Vector2d ep = (st.impact_p - st.impact_nominal_p).cwiseAbs();
+        const Eigen::Vector2d ev = (st.impact_v - st.impact_nominal_v).cwiseAbs();
+        const bool good = ep.maxCoeff() < sc.push_recovery_p && ev.maxCoeff() < sc.push_recovery_v;
+        if (good && prev_good) {
+          res.pushes[push_active].recovered = true;
+          res.pushes[push_active].recovery_steps = push_steps - 1;
+        }
+        prev_good = good;
+      }
+    }
+    if (!opt.log.empty()) {
+      fmt::format_to(std::back_inserter(log),
+                     "{:.4f},{:.4f},{:.4f},{:.4f},{},{},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},"
+                     "{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},"
+                     "{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},"
+                     "{:.5f},{:.2f},{:.2f},{:.2f}\n",
+                     d->time, cmd.vx, cmd.vy, cmd.yaw_rate, sideName(st.stance), st.steps, st.tau,
+                     st.stance_foot.x(), st.stance_foot.y(), st.stance_foot.z(), st.heading, st.com_rel.x(),
+                     st.com_rel.y(), st.com_vel.x(), st.com_vel.y(), st.pre_impact_p.x(), st.pre_impact_p.y(),
+                     st.pre_impact_v.x(), st.pre_impact_v.y(), st.nominal_p.x(), st.nominal_p.y(),
+                     st.nominal_v.x(), st.nominal_v.y(), st.step_nominal.x(), st.step_nominal.y(),
+                     st.step_raw.x(), st.step_raw.y(), st.step.x(), st.step.y(), st.gait_vx,
+                     st.swing_target.x(), st.swing_target.y(), st.swing_target.z(), st.swing_foot.x(),
+                     st.swing_foot.y(), st.swing_foot.z(), d->xpos[3 * torso + 2], fsum.x(), fsum.y(), fsum.z());
+    }
+
+    // Physics.
+    for (int k = 0; k < n_sub; ++k) mj_step(m, d);
+    if (checkFall()) {
+      res.fell = true;
+      break;
+    }
+    if (opt.progress && d->time >= next_progress) {
+      spdlog::info("sim {}: t = {:.1f} / {:.1f} s, {} steps", sc.name, d->time, sc.duration, st.steps);
+      next_progress += 5.0;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res.sim_time = d->time;
+  res.steps = st.steps;
+  res.vx_rmse = n_se ? std::sqrt(se_vx / n_se) : 0.0;
+  res.vy_rmse = n_se ? std::sqrt(se_vy / n_se) : 0.0;
+  res.yaw_rate_rmse = n_se ? std::sqrt(se_yaw / n_se) : 0.0;
+  res.realtime_factor = wall > 0 ? res.sim_time / wall : 0.0;
+  res.control_us_mean = ticks ? ctl_sum / ticks : 0.0;
+  res.control_us_max = ctl_max;
+  if (!opt.log.empty()) writeFileAtomic(opt.log, [&](std::ostream& os) { os << log; });
+  return res;
+}
+
+}  // namespace hzdhlip::sim

@@ -1,0 +1,63 @@
+// The closed loop in MuJoCo: physics at the model's timestep, the controller at the
+// scenario's control rate (zero-order hold), pushes via xfrc_applied, fall detection,
+// metrics and a per-tick CSV log. Metric definitions: docs/scenario-format.md.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hzdhlip/control/controller_config.hpp"
+#include "hzdhlip/dynamics/model.hpp"
+#include "hzdhlip/gait/gait.hpp"
+#include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/model/robot_config.hpp"
+#include "hzdhlip/sim/scenario.hpp"
+
+namespace hzdhlip::sim {
+
+// Everything a run needs, loaded once (a run does not modify it).
+struct SimSetup {
+  MjModelPtr mj;
+  dyn::Model model;
+  RobotConfig robot;
+  GaitLibrary library;
+  control::ControllerConfig controller;
+};
+
+// Loads the files; empty paths mean the bundled defaults (robot.yaml's scene, the
+// synthetic library, data/control/adam.yaml).
+SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesystem::path& robot_file,
+                      const std::filesystem::path& library_file, const std::filesystem::path& controller_file);
+
+// The bundled gait library.
+std::filesystem::path defaultLibraryPath();
+
+struct PushResult {
+  double t = 0;
+  bool recovered = false;
+  int recovery_steps = -1;  // -1 when not recovered
+};
+
+struct SimResult {
+  bool fell = false;
+  std::string fall_reason;  // e.g. "geom 'left_shin' touched the floor at t = 3.2 s"
+  bool safe_stop = false;   // the controller went to its safe state
+  double sim_time = 0;      // [s]
+  int steps = 0;
+  double vx_rmse = 0, vy_rmse = 0, yaw_rate_rmse = 0;  // [m/s], [m/s], [rad/s]
+  double distance = 0;      // [m]
+  std::vector<PushResult> pushes;
+  double realtime_factor = 0;
+  double control_us_mean = 0, control_us_max = 0;
+};
+
+struct SimOptions {
+  std::filesystem::path log;  // CSV per control tick; empty: none
+  bool progress = false;      // progress lines on stderr
+};
+
+SimResult simulate(const SimSetup& setup, const Scenario& scenario, const SimOptions& options = {});
+
+}  // namespace hzdhlip::sim
