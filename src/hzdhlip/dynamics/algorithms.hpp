@@ -53,13 +53,70 @@ Mat3<S> skew(const Vec3<S>& a) {
   return m;
 }
 
+// Products of constant (double) model data with scalars of type S. With S an AD scalar,
+// a double coefficient costs one scaling of the derivative vector instead of a full AD
+// product, and zero coefficients (coordinate axes, sparse inertias) cost nothing.
+template <typename S>
+Mat3<S> mulConst(const Eigen::Matrix3d& A, const Mat3<S>& B) {
+  Mat3<S> C;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      S acc(0);
+      for (int k = 0; k < 3; ++k) {
+        if (A(i, k) != 0.0) acc += A(i, k) * B(k, j);
+      }
+      C(i, j) = acc;
+    }
+  }
+  return C;
+}
+
+template <typename S>
+Vec3<S> mulConst(const Eigen::Matrix3d& A, const Vec3<S>& b) {
+  Vec3<S> c;
+  for (int i = 0; i < 3; ++i) {
+    S acc(0);
+    for (int k = 0; k < 3; ++k) {
+      if (A(i, k) != 0.0) acc += A(i, k) * b[k];
+    }
+    c[i] = acc;
+  }
+  return c;
+}
+
+// a * s for a constant vector a.
+template <typename S>
+Vec3<S> scaleConst(const Eigen::Vector3d& a, const S& s) {
+  Vec3<S> c;
+  for (int i = 0; i < 3; ++i) c[i] = a[i] != 0.0 ? S(a[i] * s) : S(0);
+  return c;
+}
+
+// a x b for a constant vector a.
+template <typename S>
+Vec3<S> crossConst(const Eigen::Vector3d& a, const Vec3<S>& b) {
+  return Vec3<S>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+}
+
 // Rotation by angle t about the unit axis k (Rodrigues): I + sin t [k] + (1 - cos t) [k]^2.
 template <typename S>
 Mat3<S> axisRotation(const Eigen::Vector3d& k, const S& t) {
   using std::cos;
   using std::sin;
-  const Mat3<S> K = skew<S>(k.cast<S>());
-  return Mat3<S>::Identity() + sin(t) * K + (S(1) - cos(t)) * (K * K);
+  Eigen::Matrix3d K;
+  K << 0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0;
+  const Eigen::Matrix3d K2 = K * K;
+  const S st = sin(t), ct1 = S(1) - cos(t);
+  Mat3<S> R;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      S r(i == j ? 1.0 : 0.0);
+      if (K(i, j) != 0.0) r += K(i, j) * st;
+      if (K2(i, j) != 0.0) r += K2(i, j) * ct1;
+      R(i, j) = r;
+    }
+  }
+  return R;
 }
 
 // The joint's motion subspace S = (sw, sv) in the link frame.
@@ -84,13 +141,24 @@ void forwardKinematics(const Model& model, Data<S>& d, const Q& q) {
     Vec3<S> offset;
     if (l.type == JointType::Hinge) {
       Rj = detail::axisRotation<S>(l.axis, t);
-      offset = l.anchor.cast<S>() - Rj * l.anchor.cast<S>();
+      if (l.anchor.isZero()) {
+        offset.setZero();
+      } else {
+        // offset = a - Rj a: the origin moves when rotating about an anchor off the origin.
+        for (int r = 0; r < 3; ++r) {
+          S acc(l.anchor[r]);
+          for (int k = 0; k < 3; ++k) {
+            if (l.anchor[k] != 0.0) acc -= Rj(r, k) * l.anchor[k];
+          }
+          offset[r] = acc;
+        }
+      }
     } else {
       Rj.setIdentity();
-      offset = l.axis.cast<S>() * t;
+      offset = detail::scaleConst<S>(l.axis, t);
     }
-    d.R_rel[i] = l.tree_rot.cast<S>() * Rj;
-    d.r_rel[i] = l.tree_pos.cast<S>() + l.tree_rot.cast<S>() * offset;
+    d.R_rel[i] = detail::mulConst<S>(l.tree_rot, Rj);
+    d.r_rel[i] = l.tree_pos.cast<S>() + detail::mulConst<S>(l.tree_rot, offset);
     if (l.parent < 0) {
       d.R[i] = d.R_rel[i];
       d.p[i] = d.r_rel[i];
@@ -117,8 +185,8 @@ void forwardVelocity(const Model& model, Data<S>& d, const QD& qd) {
       d.w[i] = Rt * d.w[l.parent];
       d.v[i] = Rt * (d.v[l.parent] + d.w[l.parent].cross(d.r_rel[i]));
     }
-    d.w[i] += sw.cast<S>() * rate;
-    d.v[i] += sv.cast<S>() * rate;
+    d.w[i] += detail::scaleConst<S>(sw, rate);
+    d.v[i] += detail::scaleConst<S>(sv, rate);
   }
 }
 
@@ -140,10 +208,10 @@ void forwardAcceleration(const Model& model, Data<S>& d, const QD& qd, const QDD
       d.av[i] = Rt * (d.av[l.parent] + d.aw[l.parent].cross(d.r_rel[i]));
     }
     const S rate = S(qd[l.q_index]), acc = S(qdd[l.q_index]);
-    const Vec3<S> jw = sw.cast<S>() * rate, jv = sv.cast<S>() * rate;
+    const Vec3<S> jw = detail::scaleConst<S>(sw, rate), jv = detail::scaleConst<S>(sv, rate);
     // a = X a_parent + S qdd + v x_m (S qd)
-    d.aw[i] += sw.cast<S>() * acc + d.w[i].cross(jw);
-    d.av[i] += sv.cast<S>() * acc + d.w[i].cross(jv) + d.v[i].cross(jw);
+    d.aw[i] += detail::scaleConst<S>(sw, acc) + d.w[i].cross(jw);
+    d.av[i] += detail::scaleConst<S>(sv, acc) + d.w[i].cross(jv) + d.v[i].cross(jw);
   }
 }
 
@@ -160,21 +228,28 @@ void inverseDynamics(const Model& model, Data<S>& d, const Q& q, const QD& qd, c
   // Forward: f = I a + v x_f (I v).
   for (int i = 0; i < nl; ++i) {
     const Link& l = model.links[i];
-    const S m = S(l.mass);
-    const Vec3<S> h = (l.mass * l.com).cast<S>();
-    const Mat3<S> Io = l.inertia_origin.cast<S>();
-    const Vec3<S> Iv_n = Io * d.w[i] + h.cross(d.v[i]);
-    const Vec3<S> Iv_f = m * d.v[i] - h.cross(d.w[i]);
-    d.fn[i] = Io * d.aw[i] + h.cross(d.av[i]) + d.w[i].cross(Iv_n) + d.v[i].cross(Iv_f);
-    d.ff[i] = m * d.av[i] - h.cross(d.aw[i]) + d.w[i].cross(Iv_f);
+    const double m = l.mass;
+    const Eigen::Vector3d h = l.mass * l.com;
+    const Eigen::Matrix3d& Io = l.inertia_origin;
+    using detail::crossConst;
+    using detail::mulConst;
+    const Vec3<S> Iv_n = mulConst<S>(Io, d.w[i]) + crossConst<S>(h, d.v[i]);
+    const Vec3<S> Iv_f = d.v[i] * m - crossConst<S>(h, d.w[i]);
+    d.fn[i] = mulConst<S>(Io, d.aw[i]) + crossConst<S>(h, d.av[i]) + d.w[i].cross(Iv_n) + d.v[i].cross(Iv_f);
+    d.ff[i] = d.av[i] * m - crossConst<S>(h, d.aw[i]) + d.w[i].cross(Iv_f);
   }
   // Backward: tau_i = S_i^T f_i, f_parent += X^T f.
   Eigen::Vector3d sw, sv;
   for (int i = nl - 1; i >= 0; --i) {
     const Link& l = model.links[i];
     detail::motionSubspace(l, sw, sv);
-    tau[l.q_index] = sw.cast<S>().dot(d.fn[i]) + sv.cast<S>().dot(d.ff[i]) +
-                     S(l.armature) * S(qdd[l.q_index]);
+    S t(0);
+    for (int k = 0; k < 3; ++k) {
+      if (sw[k] != 0.0) t += sw[k] * d.fn[i][k];
+      if (sv[k] != 0.0) t += sv[k] * d.ff[i][k];
+    }
+    if (l.armature != 0.0) t += l.armature * S(qdd[l.q_index]);
+    tau[l.q_index] = t;
     if (l.parent >= 0) {
       const Vec3<S> f = d.R_rel[i] * d.ff[i];
       d.fn[l.parent] += d.R_rel[i] * d.fn[i] + d.r_rel[i].cross(f);
