@@ -33,6 +33,7 @@ RunFn setupSynth(CLI::App& sub) {
   sub.add_option("--period", o->p.period, "Single-support duration T_S [s]")->capture_default_str();
   sub.add_option("--width", o->p.step_width, "Step width W [m]")->capture_default_str();
   sub.add_option("--clearance", o->p.clearance, "Swing-foot apex [m]")->capture_default_str();
+  sub.add_option("--arm-swing", o->p.arm_swing, "Shoulder pitch per swing-foot x [rad/m]")->capture_default_str();
   return [o]() {
     if (!(o->vx_step > 0) || !(o->vx_max >= o->vx_min)) {
       throw InputError("--vx-step: expected a positive step and --vx-max >= --vx-min");

@@ -5,7 +5,7 @@ step_filter_time: 0.01
 step_x_max: 0.25
 step_y_min: 0.08
 step_y_max: 0.35
-min_phase: 0.6
+min_phase: 0.75
 max_phase: 1.25
 gravity_compensation: true
 stance_gains: {hip_yaw: [60, 1.5], hip_roll: [250, 4], hip_pitch: [250, 4], knee_pitch: [250, 4]}

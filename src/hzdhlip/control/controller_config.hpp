@@ -27,7 +27,7 @@ struct ControllerConfig {
   double step_y_max = 0.35;           //   least / at most this far to its own side [m]
   double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
   // --- Timing and touchdown --------------------------------------------------------------
-  double min_phase = 0.6;             // touchdown accepted only for τ ≥ min_phase
+  double min_phase = 0.75;            // touchdown accepted only for τ ≥ min_phase
   double max_phase = 1.25;            // time-based fallback: switch stance at τ ≥ max_phase
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]

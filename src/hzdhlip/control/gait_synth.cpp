@@ -48,7 +48,7 @@ Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx
   const HlipOrbitState p2 = hl.orbitP2(0.0, sp.step_width).left;
   const double l = p1.u;
   const double W = sp.step_width;
-  const double c = 1.6 * sp.clearance;  // apex = c (C(5,2) + C(5,3)) / 2^5 = 0.625 c
+  const double c = sp.clearance / 0.78;  // z(1/2) = c (C(5,2) + C(5,3) + C(5,4)) / 2^5 = 0.78 c
   const double d = sp.touchdown_depth;
 
   // Outputs (left stance).
@@ -56,9 +56,9 @@ Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx
   g.outputs.push_back({"torso_roll", std::vector<double>(6, 0.0)});
   g.outputs.push_back({"torso_pitch", std::vector<double>(6, 0.0)});
   g.outputs.push_back({"torso_yaw", std::vector<double>(6, 0.0)});
-  g.outputs.push_back({"swing_x", {-l, -l, -l, l, l, l}});
+  g.outputs.push_back({"swing_x", {-l, -l, l, l, l, l}});
   g.outputs.push_back({"swing_y", std::vector<double>(6, -W)});
-  g.outputs.push_back({"swing_z", {0, 0, c, c, 0, -d}});
+  g.outputs.push_back({"swing_z", {0, 0, c, c, c, -d}});
   const Eigen::VectorXd q_stand = standingPosture(model, robot);
   std::vector<int> joint_tasks;
   for (const auto& jm : model.joints) {
@@ -67,7 +67,15 @@ Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx
     bool ik_joint = false;
     for (const auto& s : sp.ik_joints) ik_joint |= endsWith(name, s);
     if (ik_joint) continue;
-    g.outputs.push_back({name, std::vector<double>(6, q_stand[jm.q_index])});
+    std::vector<double> co(6, q_stand[jm.q_index]);
+    // Arm counter-swing against the swing leg's yaw momentum: the stance-side arm forward
+    // (negative shoulder pitch) as the swing foot goes forward, the other arm backward.
+    if (endsWith(name, sp.arm_joint)) {
+      const bool stance_side = name.rfind(robot.left_prefix, 0) == 0;
+      const auto& sx = g.outputs[4].coeffs;
+      for (int i = 0; i < 6; ++i) co[i] += (stance_side ? -1.0 : 1.0) * sp.arm_swing * sx[i];
+    }
+    g.outputs.push_back({name, co});
     joint_tasks.push_back(jm.q_index);
   }
 
@@ -101,7 +109,7 @@ Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx
     tg.swing_foot = {bezier(o[4].coeffs, tau), bezier(o[5].coeffs, tau), bezier(o[6].coeffs, tau)};
     tg.com = {sx[0], sy[0], sp.z0};
     tg.torso_rpy.setZero();
-    for (size_t j = 0; j < joint_tasks.size(); ++j) tg.joints[j] = q_stand[joint_tasks[j]];
+    for (size_t j = 0; j < joint_tasks.size(); ++j) tg.joints[j] = bezier(o[7 + j].coeffs, tau);
     const IkResult res = ik.solve(tg, q, 100, 1e-6, 1e-10);
     if (!(res.residual < 1e-6)) {
       throw SolveError("synthesiseGait: vx = " + std::to_string(vx) + ": IK did not converge at node " +
@@ -113,7 +121,7 @@ Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx
     rt.swing_foot /= sp.period;
     rt.com = {sx[1], sy[1], 0.0};
     rt.torso_rpy.setZero();
-    rt.joints.setZero();
+    for (size_t j = 0; j < joint_tasks.size(); ++j) rt.joints[j] = bezierDerivative(o[7 + j].coeffs, tau, 1) / sp.period;
     ik.velocities(q, rt, qd, 1e-8);
     // Gravity compensation with the weight on the stance foot.
     dyn::inverseDynamics(model, data, q, zeros, zeros, G, true);

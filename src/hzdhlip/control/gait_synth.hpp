@@ -4,12 +4,14 @@
 // gait is built from the H-LIP alone, so that the controller and the simulation can be
 // developed and tested before the HZD optimiser (src/hzdhlip/hzd) delivers real gaits:
 //   - COM height z0 constant, torso roll, pitch and yaw 0;
-//   - swing foot x from −ℓ to +ℓ with ℓ = v_x T_S (the period-1 step, eq. of hlip.hpp) on a
-//     smooth Bézier [−ℓ, −ℓ, −ℓ, ℓ, ℓ, ℓ]; swing foot y at −W (the period-2 step of left
-//     stance at v_y = 0); swing foot z a clearance bump [0, 0, c, c, 0, −d] with peak
-//     height `clearance` at τ = 1/2 and end −d (`touchdown_depth`: the foot aims slightly
-//     below the ground so that it lands by τ = 1);
-//   - every other joint (hip yaws, arms) an output held at its standing value;
+//   - swing foot x from −ℓ to +ℓ with ℓ = v_x T_S (the period-1 step, eq. of hlip.hpp) on
+//     the Bézier [−ℓ, −ℓ, ℓ, ℓ, ℓ, ℓ] (early arrival: the foot is over its target before it
+//     lands); swing foot y at −W (the period-2 step of left stance at v_y = 0); swing foot z
+//     a clearance bump [0, 0, c, c, c, −d] with height `clearance` at τ = 1/2, kept high
+//     late in the step so that the foot does not land early, and end −d
+//     (`touchdown_depth`: the foot aims slightly below the ground so that it lands by τ = 1);
+//   - every other joint (hip yaws, arms) an output held at its standing value, except the
+//     shoulder pitches, which counter-swing against the swing leg (`arm_swing`);
 //   - node trajectories: the H-LIP orbit for the horizontal COM (P1 sagittal, P2 frontal,
 //     flowed back from the pre-impact state), q by the task-space IK at each node, q̇ by the
 //     IK's least-squares rates, torque = gravity compensation with the weight on the stance
@@ -33,6 +35,10 @@ struct SynthParams {
   double touchdown_depth = 0.01; // swing_z(1) = −touchdown_depth [m]
   int nodes = 11;                // node count of the trajectories
   std::string model_name = "adam";
+  // Arm counter-swing: shoulder pitch = ∓ arm_swing · swing_x (stance-side arm forward as
+  // the swing foot moves forward), cancelling part of the swing leg's yaw momentum [rad/m].
+  double arm_swing = 3.0;
+  std::string arm_joint = "shoulder_pitch";
   // Leg joints left to the IK (no output of their own), by suffix.
   std::vector<std::string> ik_joints = {"hip_roll", "hip_pitch", "knee_pitch"};
 };

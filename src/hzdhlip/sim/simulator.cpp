@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "hzdhlip/control/controller.hpp"
+#include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
 
@@ -70,9 +71,10 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
   const double dt_ctl = n_sub * m->opt.timestep;
 
   // Start: standing, the lower foot on the floor.
-  int base_qadr = -1, base_dadr = -1;
+  int base_qadr = -1, base_dadr = -1, base_q = 0;
   for (const auto& jm : model.joints) {
     if (jm.free) {
+      base_q = jm.q_index;
       base_qadr = jm.qpos_adr;
       base_dadr = jm.dof_adr;
     }
@@ -101,6 +103,38 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     const double zmin = std::min(d->site_xpos[3 * foot_site[0] + 2], d->site_xpos[3 * foot_site[1] + 2]);
     d->qpos[base_qadr + 2] -= zmin;
     mj_forward(m, d);
+  }
+  // Balanced start: both feet where they stand, on the floor; the COM above their midpoint
+  // at the gait's z0; torso upright; the other joints as they are (task-space IK).
+  {
+    Eigen::VectorXd q0(model.n), qd0(model.n);
+    dyn::fromMujoco(model, d->qpos, d->qvel, q0, qd0);
+    std::vector<int> joint_tasks;
+    for (const auto& jm : model.joints) {
+      if (jm.free) continue;
+      const std::string& nm = model.coordinate_names[jm.q_index];
+      const bool leg = nm.find("hip_roll") != std::string::npos || nm.find("hip_pitch") != std::string::npos ||
+                       nm.find("knee") != std::string::npos;
+      if (!leg) joint_tasks.push_back(jm.q_index);
+    }
+    control::TaskIk ik(model, setup.robot, joint_tasks);
+    control::IkTargets tg = ik.makeTargets();
+    tg.stance = Side::Left;
+    const Eigen::Vector3d pl(d->site_xpos + 3 * foot_site[0]), pr(d->site_xpos + 3 * foot_site[1]);
+    tg.stance_foot = {pl.x(), pl.y(), 0.0};
+    tg.swing_foot = {pr.x(), pr.y(), 0.0};
+    tg.com = {0.5 * (pl.x() + pr.x()), 0.5 * (pl.y() + pr.y()), setup.library.gaits.front().z0};
+    tg.torso_rpy = {0.0, 0.0, q0[model.joints.front().q_index + 5]};
+    for (size_t k = 0; k < joint_tasks.size(); ++k) tg.joints[k] = q0[joint_tasks[k]];
+    Eigen::VectorXd q = q0;
+    const control::IkResult r = ik.solve(tg, q, 100, 1e-6, 1e-10);
+    if (r.residual < 1e-6) {
+      qd0.setZero();
+      dyn::toMujoco(model, q, qd0, d->qpos, d->qvel);
+      mj_forward(m, d);
+    } else {
+      spdlog::warn("sim: balanced start posture not found (IK residual {:.2e}); starting from the robot file's", r.residual);
+    }
   }
   const int torso = mj_name2id(m, mjOBJ_BODY, setup.robot.torso_body.c_str());
   if (torso < 0) throw InputError(setup.robot.file.string() + ": torso body '" + setup.robot.torso_body + "' not in the model");
@@ -172,7 +206,9 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     log += "t,cmd_vx,cmd_vy,cmd_yaw_rate,stance,steps,tau,stance_foot_x,stance_foot_y,stance_foot_z,heading,"
            "com_x,com_y,com_vx,com_vy,pre_p_x,pre_p_y,pre_v_x,pre_v_y,nom_p_x,nom_p_y,nom_v_x,nom_v_y,"
            "step_nom_x,step_nom_y,step_raw_x,step_raw_y,step_x,step_y,gait_vx,swing_ref_x,swing_ref_y,"
-           "swing_ref_z,swing_x,swing_y,swing_z,torso_z,fx,fy,fz\n";
+           "swing_ref_z,swing_x,swing_y,swing_z,torso_z,torso_roll,torso_pitch,torso_yaw,fx,fy,fz,ik_residual";
+    for (int a = 0; a < m->nu; ++a) log += std::string(",tau_") + mj_id2name(m, mjOBJ_ACTUATOR, a);
+    log += "\n";
   }
 
   double ctl_sum = 0, ctl_max = 0;
@@ -245,7 +281,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
                      "{:.4f},{:.4f},{:.4f},{:.4f},{},{},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},"
                      "{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},"
                      "{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},"
-                     "{:.5f},{:.2f},{:.2f},{:.2f}\n",
+                     "{:.5f},{:.5f},{:.5f},{:.5f},{:.2f},{:.2f},{:.2f},{:.2e}",
                      d->time, cmd.vx, cmd.vy, cmd.yaw_rate, sideName(st.stance), st.steps, st.tau,
                      st.stance_foot.x(), st.stance_foot.y(), st.stance_foot.z(), st.heading, st.com_rel.x(),
                      st.com_rel.y(), st.com_vel.x(), st.com_vel.y(), st.pre_impact_p.x(), st.pre_impact_p.y(),
@@ -253,7 +289,9 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
                      st.nominal_v.x(), st.nominal_v.y(), st.step_nominal.x(), st.step_nominal.y(),
                      st.step_raw.x(), st.step_raw.y(), st.step.x(), st.step.y(), st.gait_vx,
                      st.swing_target.x(), st.swing_target.y(), st.swing_target.z(), st.swing_foot.x(),
-                     st.swing_foot.y(), st.swing_foot.z(), d->xpos[3 * torso + 2], fsum.x(), fsum.y(), fsum.z());
+                     st.swing_foot.y(), st.swing_foot.z(), d->xpos[3 * torso + 2], state.q[base_q + 3], state.q[base_q + 4], state.q[base_q + 5], fsum.x(), fsum.y(), fsum.z(), st.ik_residual);
+      for (int a = 0; a < m->nu; ++a) fmt::format_to(std::back_inserter(log), ",{:.2f}", torque[a]);
+      log += '\n';
     }
 
     // Physics.
