@@ -1,0 +1,25 @@
+# Default options of the HZD gait optimiser (hzdhlip gait / hzdhlip library) for ADAM.
+# Every key is documented in docs/hzd.md; keys left out keep the built-in defaults.
+intervals: 10            # Hermite-Simpson intervals (21 nodes)
+bezier_degree: 5
+period: 0.25             # T_S [s]
+step_width: 0.165        # W [m]
+z0: 0.60                 # nominal COM height [m]
+vy: 0.0
+swing_clearance: 0.04    # [m] at mid-step
+touchdown_velocity: 0.05 # [m/s] downward at least
+min_foot_separation: 0.10
+max_step_length: 0.30
+com_height_tolerance: 0.01
+com_flow_tolerance: 0.03
+friction: 0.6
+torque_limit: 33.5
+weight_torque: 1.0
+weight_cot: 1.0
+max_iterations: 3000
+tolerance: 1.0e-6
+acceptable_tolerance: 1.0e-3
+constraint_tolerance: 1.0e-7
+max_violation: 1.0e-6
+lbfgs_memory: 20
+linear_solver: mumps

@@ -1,0 +1,70 @@
+// Options of the HZD gait optimiser, read from YAML (data/hzd/default.yaml; every key is
+// documented in docs/hzd.md). Units: m, s, rad, N, N m.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace hzdhlip::hzd {
+
+struct HzdConfig {
+  // ---- Discretisation
+  int intervals = 10;          // Hermite-Simpson intervals; 2 * intervals + 1 nodes
+  int bezier_degree = 5;       // degree of every output polynomial
+  double output_gain = 10.0;   // ε of the output error dynamics ë + 2ε ė + ε² e = 0 [1/s]
+
+  // ---- Gait (the request)
+  double period = 0.25;        // single-support duration T_S [s] (T_D = 0)
+  double step_width = 0.165;   // W: lateral distance between the feet at vy = 0 [m]
+  double z0 = 0.60;            // nominal COM height above the stance foot [m]
+  double vy = 0.0;             // lateral speed [m/s]
+
+  // ---- Essential constraints
+  double swing_clearance = 0.04;      // swing-foot height at mid-step, lower bound [m]
+  double touchdown_velocity = 0.05;   // swing-foot vertical speed at touchdown <= -this [m/s]
+  double min_foot_separation = 0.10;  // |y_swing − y_stance| >= this at every node [m]
+  double max_step_length = 0.30;      // requests with |vx| T above this are rejected [m]
+
+  // ---- HLIP constraints
+  double com_height_tolerance = 0.01;  // |c_z − z0| <= this at every node [m]
+  double com_flow_tolerance = 0.03;    // |c_xy − H-LIP flow| <= this at every node [m]
+
+  // ---- Physical constraints
+  double friction = 0.6;               // friction-pyramid coefficient μ
+  double torque_limit = 33.5;          // |u| <= min(this, the model's ctrlrange) [N m]
+  double base_tilt_limit = 0.5;        // |torso roll|, |torso pitch|, |torso yaw| <= this [rad]
+  double velocity_limit = 30.0;        // |q̇_i| <= this [rad/s or m/s]
+  double acceleration_limit = 2000.0;  // |q̈_i| <= this [rad/s² or m/s²]
+
+  // ---- Cost: w_torque (1/T) ∫ Σ (u_i/u_max)² dt + w_cot ∫ Σ|u_i q̇_i| dt / (m g d)
+  double weight_torque = 1.0;
+  double weight_cot = 1.0;
+  double cot_min_distance = 0.025;     // d = max(|vx| T, this) [m]
+  double cot_smoothing = 0.1;          // |p| ≈ sqrt(p² + ε²) − ε, ε [W]
+
+  // ---- Solver
+  int max_iterations = 3000;
+  double tolerance = 1e-6;              // IPOPT tol (scaled NLP error)
+  double acceptable_tolerance = 1e-3;   // IPOPT acceptable_tol
+  double constraint_tolerance = 1e-7;   // IPOPT constr_viol_tol (unscaled, absolute)
+  double max_violation = 1e-6;          // a solve counts as solved only below this violation
+  int lbfgs_memory = 20;                // limited_memory_max_history
+  int print_level = 0;                  // IPOPT's own print level (0: ours only), to stderr
+  bool print_progress = true;           // one line per iteration on stderr
+  std::string linear_solver = "mumps";
+  double max_seconds = 1800;            // wall-time limit of one solve [s]
+  std::map<std::string, std::string> ipopt;  // further IPOPT options, passed verbatim
+
+  // Throws InputError naming the key when a value is out of range. `where` prefixes it.
+  void validate(const std::string& where = "hzd config") const;
+};
+
+// Reads a config file; keys not given keep their defaults. Throws InputError naming the
+// file and the key for a missing file, a parse error, an unknown key or a bad value.
+HzdConfig loadHzdConfig(const std::filesystem::path& file);
+
+// data/hzd/default.yaml.
+std::filesystem::path defaultHzdConfigPath();
+
+}  // namespace hzdhlip::hzd

@@ -1,0 +1,201 @@
+#include "hzdhlip/hzd/ipopt_nlp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace hzdhlip::hzd {
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// IPOPT's infinity (nlp_lower/upper_bound_inf default ±1e19).
+double ipoptBound(double v) {
+  if (v == std::numeric_limits<double>::infinity()) return 2e19;
+  if (v == -std::numeric_limits<double>::infinity()) return -2e19;
+  return v;
+}
+
+// Accumulates wall time into a counter.
+struct Timer {
+  double& acc;
+  double t0 = now();
+  explicit Timer(double& a) : acc(a) {}
+  ~Timer() { acc += now() - t0; }
+};
+
+Eigen::Map<const Eigen::VectorXd> asVector(const Ipopt::Number* x, Ipopt::Index n) {
+  return Eigen::Map<const Eigen::VectorXd>(x, n);
+}
+
+}  // namespace
+
+GaitNlp::GaitNlp(const GaitProblem& problem, const Eigen::VectorXd& x0, IterationCallback callback)
+    : p_(problem), x0_(x0), callback_(std::move(callback)) {
+  start_ = now();
+  const auto& blocks = p_.constraints();
+  const Eigen::VectorXd& typ = p_.typical();
+  pattern_.resize(blocks.size());
+  row_scale_ = Eigen::VectorXd::Ones(p_.rows());
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J, mask;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Block& blk = *blocks[b];
+    const Eigen::VectorXd xb0 = blk.gather(x0_);
+    // Pattern: union of the non-zeros at x0 and two random points nearby.
+    blk.jacobian(xb0, g, J);
+    mask = (J.array() != 0.0).cast<double>().matrix();
+    // Row scaling from the initial Jacobian, in scaled variables.
+    for (int r = 0; r < blk.rows(); ++r) {
+      double m = 0;
+      for (int c = 0; c < J.cols(); ++c) m = std::max(m, std::abs(J(r, c)) * typ[blk.vars()[c]]);
+      row_scale_[p_.rowOffset(b) + r] = std::clamp(1.0 / std::max(m, 1e-12), 1e-3, 1e2);
+    }
+    for (int trial = 0; trial < 2; ++trial) {
+      Eigen::VectorXd xb = xb0;
+      for (int i = 0; i < xb.size(); ++i) xb[i] += 0.1 * uni(rng) * typ[blk.vars()[i]];
+      blk.jacobian(xb, g, J);
+      mask += (J.array() != 0.0).cast<double>().matrix();
+    }
+    for (int r = 0; r < mask.rows(); ++r) {
+      for (int c = 0; c < mask.cols(); ++c) {
+        if (mask(r, c) > 0) {
+          pattern_[b].push_back({r, c});
+          jac_rows_.push_back(p_.rowOffset(b) + r);
+          jac_cols_.push_back(blk.vars()[c]);
+        }
+      }
+    }
+  }
+}
+
+bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                           IndexStyleEnum& index_style) {
+  n = p_.layout().size();
+  m = p_.rows();
+  nnz_jac_g = static_cast<Ipopt::Index>(jac_rows_.size());
+  nnz_h_lag = 0;
+  index_style = C_STYLE;
+  return true;
+}
+
+bool GaitNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                              Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  for (int i = 0; i < n; ++i) {
+    x_l[i] = ipoptBound(p_.lower()[i]);
+    x_u[i] = ipoptBound(p_.upper()[i]);
+  }
+  for (int r = 0; r < m; ++r) {
+    g_l[r] = ipoptBound(p_.rowLower()[r]);
+    g_u[r] = ipoptBound(p_.rowUpper()[r]);
+  }
+  return true;
+}
+
+bool GaitNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*,
+                                 Ipopt::Number*, Ipopt::Index, bool init_lambda, Ipopt::Number*) {
+  if (init_z || init_lambda) return false;  // primal warm start only
+  if (init_x) {
+    for (int i = 0; i < n; ++i) x[i] = std::clamp(x0_[i], p_.lower()[i], p_.upper()[i]);
+  }
+  return true;
+}
+
+bool GaitNlp::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                                     Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                                     Ipopt::Number* g_scaling) {
+  obj_scaling = 1.0;
+  use_x_scaling = true;
+  use_g_scaling = true;
+  for (int i = 0; i < n; ++i) x_scaling[i] = 1.0 / p_.typical()[i];
+  for (int r = 0; r < m; ++r) g_scaling[r] = row_scale_[r];
+  return true;
+}
+
+bool GaitNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
+  Timer t(eval_seconds_);
+  obj_value = p_.cost(asVector(x, n));
+  return std::isfinite(obj_value);
+}
+
+bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
+  Timer t(eval_seconds_);
+  std::fill(grad_f, grad_f + n, 0.0);
+  const Eigen::VectorXd xv = asVector(x, n);
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J;
+  for (const auto& c : p_.costs()) {
+    c->jacobian(c->gather(xv), g, J);
+    for (size_t j = 0; j < c->vars().size(); ++j) grad_f[c->vars()[j]] += J(0, j);
+  }
+  return true;
+}
+
+bool GaitNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) {
+  Timer t(eval_seconds_);
+  const Eigen::VectorXd gv = p_.constraintValues(asVector(x, n));
+  std::copy(gv.data(), gv.data() + m, g);
+  return gv.allFinite();
+}
+
+bool GaitNlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index nele_jac,
+                         Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  if (!values) {
+    for (int e = 0; e < nele_jac; ++e) {
+      iRow[e] = jac_rows_[e];
+      jCol[e] = jac_cols_[e];
+    }
+    return true;
+  }
+  Timer t(eval_seconds_);
+  const Eigen::VectorXd xv = asVector(x, n);
+  const auto& blocks = p_.constraints();
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J;
+  int e = 0;
+  bool finite = true;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    blocks[b]->jacobian(blocks[b]->gather(xv), g, J);
+    double in_pattern = 0;
+    for (const Entry& en : pattern_[b]) {
+      values[e++] = J(en.r, en.c);
+      in_pattern += std::abs(J(en.r, en.c));
+    }
+    // Cheap check that nothing fell outside the detected pattern.
+    const double total = J.cwiseAbs().sum();
+    if (total > in_pattern * (1 + 1e-12) + 1e-300) ++pattern_misses_;
+    finite = finite && J.allFinite();
+  }
+  return finite;
+}
+
+bool GaitNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
+                                    Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number,
+                                    Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                    const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  iterations_ = iter;
+  if (!callback_) return true;
+  IterationInfo info;
+  info.iteration = iter;
+  info.objective = obj_value;
+  info.inf_pr = inf_pr;
+  info.inf_du = inf_du;
+  info.mu = mu;
+  info.seconds = now() - start_;
+  return callback_(info);
+}
+
+void GaitNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                                const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*,
+                                const Ipopt::Number*, Ipopt::Number, const Ipopt::IpoptData*,
+                                Ipopt::IpoptCalculatedQuantities*) {
+  status_ = status;
+  x_final_ = asVector(x, n);
+}
+
+}  // namespace hzdhlip::hzd

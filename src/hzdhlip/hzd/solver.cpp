@@ -1,0 +1,205 @@
+#include "hzdhlip/hzd/solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "hzdhlip/hzd/initial_guess.hpp"
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip::hzd {
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+const char* returnName(Ipopt::SolverReturn s) {
+  using namespace Ipopt;
+  switch (s) {
+    case SUCCESS: return "Solve_Succeeded";
+    case MAXITER_EXCEEDED: return "Maximum_Iterations_Exceeded";
+    case CPUTIME_EXCEEDED: return "Maximum_CpuTime_Exceeded";
+    case STOP_AT_TINY_STEP: return "Search_Direction_Becomes_Too_Small";
+    case STOP_AT_ACCEPTABLE_POINT: return "Solved_To_Acceptable_Level";
+    case LOCAL_INFEASIBILITY: return "Infeasible_Problem_Detected";
+    case USER_REQUESTED_STOP: return "User_Requested_Stop";
+    case FEASIBLE_POINT_FOUND: return "Feasible_Point_Found";
+    case DIVERGING_ITERATES: return "Diverging_Iterates";
+    case RESTORATION_FAILURE: return "Restoration_Failed";
+    case ERROR_IN_STEP_COMPUTATION: return "Error_In_Step_Computation";
+    case INVALID_NUMBER_DETECTED: return "Invalid_Number_Detected";
+    case TOO_FEW_DEGREES_OF_FREEDOM: return "Not_Enough_Degrees_Of_Freedom";
+    case INVALID_OPTION: return "Invalid_Option";
+    case OUT_OF_MEMORY: return "Insufficient_Memory";
+    case INTERNAL_ERROR: return "Internal_Error";
+    default: return "Unknown_Error";
+  }
+}
+
+}  // namespace
+
+IterationCallback stderrProgress(const std::string& prefix) {
+  return [prefix](const IterationInfo& it) {
+    if (it.iteration % 20 == 0) {
+      std::fprintf(stderr, "%s iter    objective    inf_pr    inf_du   lg(mu)    time\n", prefix.c_str());
+    }
+    std::fprintf(stderr, "%s%5d %12.6e %9.2e %9.2e %6.1f %7.1fs\n", prefix.c_str(), it.iteration, it.objective,
+                 it.inf_pr, it.inf_du, it.mu > 0 ? std::log10(it.mu) : -99.0, it.seconds);
+    return true;
+  };
+}
+
+GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
+  const HzdConfig& c = p.config();
+  const double t0 = now();
+  Eigen::VectorXd x0;
+  if (o.warm_start) {
+    if (o.warm_start->size() != p.layout().size()) {
+      throw InputError("warm start: expected " + std::to_string(p.layout().size()) + " variables, got " +
+                       std::to_string(o.warm_start->size()));
+    }
+    x0 = *o.warm_start;
+  } else if (o.init_gait) {
+    x0 = guessFromGait(p, *o.init_gait);
+  } else {
+    x0 = kinematicGuess(p);
+  }
+
+  // Our callback also enforces the wall-time limit.
+  const double deadline = t0 + c.max_seconds;
+  bool timed_out = false;
+  IterationCallback cb = [&](const IterationInfo& it) {
+    if (o.progress && !o.progress(it)) return false;
+    if (now() > deadline) {
+      timed_out = true;
+      return false;
+    }
+    return true;
+  };
+  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(p, x0, cb);
+
+  // No console journal: stdout stays clean for --json. IPOPT's own log, if asked for, to stderr.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  if (c.print_level > 0) {
+    app->Jnlst()->AddFileJournal("stderr_log", "stderr", static_cast<Ipopt::EJournalLevel>(c.print_level));
+  }
+  auto& opt = *app->Options();
+  opt.SetStringValue("sb", "yes");
+  opt.SetIntegerValue("print_level", c.print_level);
+  opt.SetStringValue("hessian_approximation", "limited-memory");
+  opt.SetIntegerValue("limited_memory_max_history", c.lbfgs_memory);
+  opt.SetStringValue("linear_solver", c.linear_solver);
+  opt.SetStringValue("nlp_scaling_method", "user-scaling");
+  opt.SetNumericValue("tol", c.tolerance);
+  opt.SetNumericValue("acceptable_tol", c.acceptable_tolerance);
+  opt.SetNumericValue("constr_viol_tol", c.constraint_tolerance);
+  opt.SetNumericValue("acceptable_constr_viol_tol", c.constraint_tolerance);
+  opt.SetIntegerValue("max_iter", c.max_iterations);
+  opt.SetStringValue("mu_strategy", "adaptive");
+  for (const auto& [k, v] : c.ipopt) {
+    // Numbers, integers or strings, as IPOPT registered them.
+    bool ok = false;
+    char* end = nullptr;
+    const long iv = std::strtol(v.c_str(), &end, 10);
+    if (end && *end == '\0') ok = opt.SetIntegerValue(k, static_cast<Ipopt::Index>(iv), true, false);
+    if (!ok) {
+      const double dv = std::strtod(v.c_str(), &end);
+      if (end && *end == '\0') ok = opt.SetNumericValue(k, dv, true, false);
+    }
+    if (!ok) ok = opt.SetStringValue(k, v, true, false);
+    if (!ok) throw InputError("hzd config: key 'ipopt." + k + "': IPOPT does not accept the value '" + v + "'");
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    throw InputError("hzd config: IPOPT rejected the options");
+  }
+  const Ipopt::ApplicationReturnStatus ret = app->OptimizeTNLP(nlp);
+
+  GaitSolution s;
+  s.seconds = now() - t0;
+  s.eval_seconds = nlp->evalSeconds();
+  s.iterations = nlp->iterations();
+  s.variables = p.layout().size();
+  s.constraints = p.rows();
+  s.jacobian_nonzeros = nlp->nonZeros();
+  s.x = nlp->solution().size() == p.layout().size() ? nlp->solution() : x0;
+  s.ipopt_status = nlp->solution().size() ? returnName(nlp->status()) : "Not_Run";
+  const auto viol = p.maxViolation(s.x);
+  s.constraint_violation = viol.value;
+  s.violation_where = viol.where;
+  s.cost = p.cost(s.x);
+  const bool ipopt_ok = ret == Ipopt::Solve_Succeeded || ret == Ipopt::Solved_To_Acceptable_Level;
+  if (ipopt_ok && s.constraint_violation <= c.max_violation) {
+    s.status = "solved";
+    s.success = true;
+  } else if (ipopt_ok) {
+    s.status = "violation_too_large";
+  } else if (timed_out) {
+    s.status = "time_limit";
+  } else if (ret == Ipopt::Infeasible_Problem_Detected || ret == Ipopt::Restoration_Failed) {
+    s.status = "infeasible";
+  } else if (ret == Ipopt::Maximum_Iterations_Exceeded) {
+    s.status = "max_iterations";
+  } else if (ret == Ipopt::Invalid_Number_Detected) {
+    s.status = "evaluation_error";
+  } else if (ret == Ipopt::Search_Direction_Becomes_Too_Small || ret == Ipopt::Diverging_Iterates ||
+             ret == Ipopt::User_Requested_Stop) {
+    s.status = "not_converged";
+  } else {
+    s.status = "solver_error";
+  }
+  return s;
+}
+
+Gait toGait(const GaitProblem& p, const GaitSolution& s) {
+  const Biped& b = p.biped();
+  const VariableLayout& L = p.layout();
+  const int n = b.n(), nu = b.nu(), K = L.nodes();
+  const Eigen::VectorXd& x = s.x;
+  Gait g;
+  g.model = b.name;
+  g.coordinates = b.model.coordinate_names;
+  g.actuators = b.model.actuator_names;
+  g.vx = p.vx();
+  g.vy = p.config().vy;
+  g.period = L.period;
+  g.step_width = p.config().step_width;
+  g.z0 = p.config().z0;
+  g.stance = "left";
+  for (int o = 0; o < b.outputs(); ++o) {
+    BezierOutput out;
+    out.name = b.output_names[o];
+    for (int i = 0; i < L.coeffs(); ++i) out.coeffs.push_back(x[L.alpha(o) + i]);
+    g.outputs.push_back(out);
+  }
+  g.time.resize(K);
+  g.q.resize(K, n);
+  g.qd.resize(K, n);
+  g.torque.resize(K, nu);
+  g.com.resize(K, 3);
+  g.com_vel.resize(K, 3);
+  dyn::Data<double> d(b.model);
+  for (int k = 0; k < K; ++k) {
+    const Eigen::VectorXd q = x.segment(L.q(k), n), qd = x.segment(L.qd(k), n);
+    g.time[k] = L.time(k);
+    g.q.row(k) = q.transpose();
+    g.qd.row(k) = qd.transpose();
+    g.torque.row(k) = x.segment(L.u(k), nu).transpose();
+    dyn::forwardKinematics(b.model, d, q);
+    dyn::forwardVelocity(b.model, d, qd);
+    g.com.row(k) = (dyn::comPosition(b.model, d) - dyn::framePosition(d, b.stance_foot)).transpose();
+    g.com_vel.row(k) = (dyn::comVelocity(b.model, d) - dyn::frameVelocity(d, b.stance_foot)).transpose();
+  }
+  g.q_minus = x.segment(L.q(L.last()), n);
+  g.qd_minus = x.segment(L.qd(L.last()), n);
+  g.solver.status = s.ipopt_status;
+  g.solver.iterations = s.iterations;
+  g.solver.seconds = s.seconds;
+  g.solver.constraint_violation = s.constraint_violation;
+  g.solver.cost = s.cost;
+  return g;
+}
+
+}  // namespace hzdhlip::hzd
