@@ -1,0 +1,110 @@
+// hzdhlip eval: batch evaluation of a sweep (push magnitude x direction x phase, terrain
+// seeds, mass scaling, ...) over several processes.
+//
+//   hzdhlip eval SWEEP.yaml [--jobs N] [--out TABLE.csv] [--json] [--library FILE] ...
+//
+// Prints a table of success rate and recovery steps per cell; --out writes it as CSV.
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "command.hpp"
+#include "hzdhlip/eval/sweep.hpp"
+#include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/sim/simulator.hpp"
+#include "hzdhlip/util/files.hpp"
+
+namespace hzdhlip::app {
+namespace {
+
+RunFn setupEval(CLI::App& sub) {
+  struct Opts {
+    std::string sweep, library, model, robot, controller, out;
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  sub.add_option("sweep", o->sweep, "Sweep file (YAML; docs/scenario-format.md)")->required();
+  sub.add_option("--jobs,-j", o->jobs, "Worker processes")->capture_default_str()->check(CLI::Range(1, 256));
+  sub.add_option("--out", o->out, "Write the table as CSV");
+  sub.add_option("--library", o->library, "Gait library (default: the bundled one)");
+  sub.add_option("--model", o->model, "MuJoCo scene (default: the robot file's)");
+  sub.add_option("--robot", o->robot, "Robot file (default: data/models/adam/robot.yaml)");
+  sub.add_option("--controller", o->controller, "Controller config (default: data/control/adam.yaml)");
+  sub.add_flag("--json", o->json, "Print one JSON object on stdout");
+  return [o]() {
+    const eval::Sweep sweep = eval::loadSweep(o->sweep);
+    const auto specs = eval::expand(sweep);
+    // Every scenario is parsed up front, so a bad value fails before any run.
+    for (const auto& s : specs) sim::parseScenario(s.scenario_yaml, s.scenario_name);
+    const sim::SimSetup setup = sim::loadSimSetup(o->model, o->robot, o->library, o->controller);
+    auto run = [&](const eval::RunSpec& spec) {
+      const sim::Scenario sc = sim::parseScenario(spec.scenario_yaml, spec.scenario_name);
+      const sim::SimResult r = sim::simulate(setup, sc);
+      eval::RunOutcome out;
+      out.fell = r.fell;
+      out.pushes = static_cast<int>(r.pushes.size());
+      for (const auto& p : r.pushes) {
+        if (p.recovered) {
+          ++out.recovered;
+          out.max_recovery_steps = std::max(out.max_recovery_steps, p.recovery_steps);
+        }
+      }
+      out.vx_rmse = r.vx_rmse;
+      return out;
+    };
+    const auto outcomes = eval::runAll(specs, o->jobs, run, true);
+    const auto cells = eval::summarise(sweep, specs, outcomes);
+
+    nlohmann::json j;
+    j["sweep"] = o->sweep;
+    j["runs"] = specs.size();
+    std::vector<std::string> names;
+    for (const auto& a : sweep.axes) names.push_back(a.name);
+    j["axes"] = names;
+    j["cells"] = nlohmann::json::array();
+    for (const auto& c : cells) {
+      j["cells"].push_back({{"values", c.labels}, {"runs", c.runs}, {"successes", c.successes},
+                            {"success_rate", c.success_rate}, {"falls", c.falls}, {"errors", c.errors},
+                            {"mean_recovery_steps", c.mean_recovery_steps},
+                            {"max_recovery_steps", c.max_recovery_steps}});
+    }
+    std::ostringstream csv;
+    for (const auto& n : names) csv << n << ",";
+    csv << "runs,successes,success_rate,falls,errors,mean_recovery_steps,max_recovery_steps\n";
+    for (const auto& c : cells) {
+      for (const auto& l : c.labels) csv << '"' << l << "\",";
+      csv << c.runs << "," << c.successes << "," << c.success_rate << "," << c.falls << "," << c.errors << ","
+          << c.mean_recovery_steps << "," << c.max_recovery_steps << "\n";
+    }
+    if (!o->out.empty()) writeFileAtomic(o->out, [&](std::ostream& f) { f << csv.str(); });
+    for (size_t i = 0; i < specs.size(); ++i) {
+      if (!outcomes[i].ok) std::cerr << "hzdhlip eval: " << specs[i].scenario_name << ": " << outcomes[i].error << "\n";
+    }
+    if (o->json) {
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << std::left;
+      for (const auto& n : names) std::cout << std::setw(16) << n;
+      std::cout << std::setw(8) << "runs" << std::setw(10) << "success" << std::setw(8) << "falls"
+                << std::setw(12) << "recovery" << "\n";
+      for (const auto& c : cells) {
+        for (const auto& l : c.labels) std::cout << std::setw(16) << l;
+        std::ostringstream rate, rec;
+        rate << std::fixed << std::setprecision(0) << 100 * c.success_rate << "%";
+        rec << std::fixed << std::setprecision(1) << c.mean_recovery_steps << " (max " << c.max_recovery_steps << ")";
+        std::cout << std::setw(8) << c.runs << std::setw(10) << rate.str() << std::setw(8) << c.falls
+                  << std::setw(12) << rec.str() << "\n";
+      }
+    }
+    return kExitOk;
+  };
+}
+
+RegisterCommand reg{"eval", "Batch evaluation of a sweep of scenarios over several processes", setupEval};
+
+}  // namespace
+}  // namespace hzdhlip::app

@@ -1,0 +1,65 @@
+// `hzdhlip eval`: a real (short) sweep through the tool, its table and its errors.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+namespace {
+
+struct RunResult {
+  int code;
+  std::string out;
+};
+
+RunResult runTool(const std::string& args) {
+  const std::string cmd = std::string(HZDHLIP_CLI) + " " + args + " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  return {WEXITSTATUS(pclose(p)), out};
+}
+
+TEST(CliEval, ShortSweepGivesATablePerCell) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/sweep.yaml") << R"(
+scenario:
+  duration: 1.5
+  command: [[0, 0, 0, 0]]
+repeats: 2
+axes:
+  - {name: vx, key: command.0.1, values: [0.0, 0.1]}
+)";
+  const std::string csv = dir + "/table.csv";
+  std::remove(csv.c_str());
+  const auto r = runTool("eval " + dir + "/sweep.yaml --jobs 2 --json --out " + csv);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["runs"], 4);
+  ASSERT_EQ(j["cells"].size(), 2u);
+  for (const auto& c : j["cells"]) {
+    EXPECT_EQ(c["runs"], 2);
+    EXPECT_EQ(c["errors"], 0);
+  }
+  std::ifstream table(csv);
+  std::string header;
+  std::getline(table, header);
+  EXPECT_EQ(header.rfind("vx,runs,successes,success_rate", 0), 0u) << header;
+}
+
+TEST(CliEval, BadSweepsExitWithCode2AndWriteNothing) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/bad_sweep.yaml") << "scenario: {duration: 1}\naxes: [{key: pushes.0.t, values: [1]}]\n";
+  const std::string csv = dir + "/never.csv";
+  std::remove(csv.c_str());
+  EXPECT_EQ(runTool("eval " + dir + "/bad_sweep.yaml --out " + csv).code, 2);
+  EXPECT_FALSE(std::ifstream(csv).good());
+  // A value the scenario parser rejects fails before any run.
+  std::ofstream(dir + "/bad_value.yaml") << "scenario: {duration: 1}\naxes: [{key: duration, values: [-1]}]\n";
+  EXPECT_EQ(runTool("eval " + dir + "/bad_value.yaml").code, 2);
+  EXPECT_EQ(runTool("eval /nonexistent.yaml").code, 2);
+}
+
+}  // namespace
