@@ -1,0 +1,583 @@
+#include "hzdhlip/viz/plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "hzdhlip/gait/bezier.hpp"
+#include "hzdhlip/util/error.hpp"
+#include "hzdhlip/viz/tools.hpp"
+
+namespace hzdhlip::viz {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Colours shared by the figures (the paper: reference red, filtered black, band blue).
+constexpr const char* kRed = "#d62728";
+constexpr const char* kBlue = "#1f77b4";
+constexpr const char* kOrange = "#ff7f0e";
+// Legends go to the right of the plot, where they hide no data.
+constexpr const char* kKeyOutside = "set key outside right top vertical width 1";
+
+// ---------------------------------------------------------------------------------------
+// A small figure description, turned into one gnuplot script.
+
+// One plotted item: columns of data (equal lengths) drawn with a gnuplot style. `breaks`
+// lists the row indices before which a blank line goes (gnuplot lifts the pen there).
+// A curve without columns is a legend-only entry (gnuplot's keyentry).
+struct Curve {
+  std::string title;                      // legend entry; empty: notitle
+  std::string style;                      // e.g. "with lines lw 2 lc rgb '#d62728'"
+  std::string using_spec = "1:2";
+  std::vector<std::vector<double>> cols;  // column-major
+  std::vector<std::size_t> breaks;
+};
+
+struct Panel {
+  std::string title, xlabel, ylabel;
+  std::vector<std::string> settings;  // extra gnuplot commands before the plot (objects, ranges)
+  std::vector<Curve> curves;
+};
+
+struct Figure {
+  std::string title;
+  int width = 1200, height = 700;  // pixels
+  int rows = 1, cols = 1;
+  int font_size = 12;
+  std::vector<Panel> panels;
+};
+
+// A gnuplot string literal: single quotes, in which only ' needs escaping (as '').
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "''";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void writeData(const fs::path& file, const Curve& c) {
+  std::ofstream out(file);
+  if (!out) throw InputError(file.string() + ": cannot write gnuplot data");
+  const std::size_t n = c.cols.empty() ? 0 : c.cols[0].size();
+  std::size_t next_break = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (next_break < c.breaks.size() && c.breaks[next_break] <= i) {
+      if (c.breaks[next_break] == i && i > 0) out << "\n";
+      ++next_break;
+    }
+    for (std::size_t k = 0; k < c.cols.size(); ++k) out << (k ? " " : "") << number(c.cols[k][i]);
+    out << "\n";
+  }
+  if (!out) throw InputError(file.string() + ": cannot write gnuplot data");
+}
+
+// Writes the data and the script into a temporary directory, runs gnuplot, and renames the
+// PNG onto `file` when it succeeded.
+void render(const fs::path& file, const Figure& fig) {
+  const std::string gnuplot = findTool("gnuplot", "gnuplot-nox");
+  AtomicOutput output(file);
+  TempDir tmp("hzdhlip-plot");
+
+  std::ostringstream s;
+  s << "set terminal pngcairo noenhanced size " << fig.width << "," << fig.height
+    << " font 'DejaVu Sans," << fig.font_size << "' linewidth 1.2\n"
+    << "set output " << quote(output.tempPath().string()) << "\n"
+    << "set encoding utf8\n"
+    << "set grid lc rgb '#d0d0d0' lw 0.8\n"
+    << "set key box opaque samplen 2 spacing 1.1\n"
+    << "set style fill transparent solid 0.25 noborder\n"
+    << "set datafile missing 'NaN'\n";
+  const bool multi = fig.panels.size() > 1 || fig.rows * fig.cols > 1;
+  if (multi) {
+    s << "set multiplot layout " << fig.rows << "," << fig.cols;
+    if (!fig.title.empty()) s << " title " << quote(fig.title) << " font ',"
+                              << fig.font_size + 2 << "'";
+    s << "\n";
+  }
+  int data_index = 0;
+  for (const Panel& p : fig.panels) {
+    s << "unset object\nset autoscale\n";
+    const std::string title = multi ? p.title : (fig.title.empty() ? p.title : fig.title);
+    s << "set title " << quote(title) << (multi ? "" : " font '," + std::to_string(fig.font_size + 2) + "'")
+      << "\n"
+      << "set xlabel " << quote(p.xlabel) << "\n"
+      << "set ylabel " << quote(p.ylabel) << "\n";
+    for (const auto& line : p.settings) s << line << "\n";
+    if (p.curves.empty()) throw InputError(file.string() + ": panel '" + p.title + "' has no data");
+    s << "plot ";
+    for (std::size_t k = 0; k < p.curves.size(); ++k) {
+      const Curve& c = p.curves[k];
+      if (k) s << ", \\\n     ";
+      if (c.cols.empty()) {
+        s << "keyentry " << c.style << " title " << quote(c.title);
+        continue;
+      }
+      const fs::path data = tmp.path() / ("d" + std::to_string(data_index++) + ".dat");
+      writeData(data, c);
+      s << quote(data.string()) << " using " << c.using_spec << " " << c.style;
+      s << (c.title.empty() ? " notitle" : " title " + quote(c.title));
+    }
+    s << "\n";
+  }
+  if (multi) s << "unset multiplot\n";
+  s << "set output\n";
+
+  const fs::path script = tmp.path() / "figure.gp";
+  {
+    std::ofstream out(script);
+    out << s.str();
+    if (!out) throw InputError(script.string() + ": cannot write the gnuplot script");
+  }
+  const ProcessResult r = runProcess({gnuplot, script.string()});
+  if (r.exit_code != 0) {
+    throw InputError(file.string() + ": gnuplot failed (exit code " + std::to_string(r.exit_code) +
+                     "): " + tailLines(r.err));
+  }
+  // A PNG starts with the 8-byte signature 89 50 4E 47 0D 0A 1A 0A.
+  std::ifstream png(output.tempPath(), std::ios::binary);
+  char sig[8] = {};
+  png.read(sig, 8);
+  if (!png || std::string(sig, 8) != "\x89PNG\r\n\x1a\n") {
+    throw InputError(file.string() + ": gnuplot wrote no PNG: " + tailLines(r.err));
+  }
+  png.close();
+  output.commit();
+}
+
+// ---------------------------------------------------------------------------------------
+// Input checks and curve builders.
+
+void checkSameSize(const std::string& what, std::size_t a, const std::string& what_b,
+                   std::size_t b) {
+  if (a != b) {
+    throw InputError(what + " and " + what_b + ": expected the same length, got " +
+                     std::to_string(a) + " and " + std::to_string(b));
+  }
+}
+
+void checkNonEmpty(const std::string& what, std::size_t n) {
+  if (n == 0) throw InputError(what + ": expected at least one sample, got none");
+}
+
+void checkSeries(const std::string& where, const Series& s) {
+  const std::string name = where + " '" + s.name + "'";
+  checkSameSize(name + " x", s.x.size(), "y", s.y.size());
+  checkNonEmpty(name, s.x.size());
+}
+
+Curve lineCurve(const std::string& title, const std::vector<double>& x,
+                const std::vector<double>& y, const std::string& style) {
+  Curve c;
+  c.title = title;
+  c.style = style;
+  c.cols = {x, y};
+  return c;
+}
+
+// Several series as one curve, the pen lifted between them.
+Curve segmentsCurve(const std::string& title, const std::vector<Series>& segs,
+                    const std::string& style) {
+  Curve c;
+  c.title = title;
+  c.style = style;
+  c.cols.assign(2, {});
+  for (const Series& s : segs) {
+    c.breaks.push_back(c.cols[0].size());
+    c.cols[0].insert(c.cols[0].end(), s.x.begin(), s.x.end());
+    c.cols[1].insert(c.cols[1].end(), s.y.begin(), s.y.end());
+  }
+  return c;
+}
+
+std::string lineStyle(const char* colour, double width, int dash = 1) {
+  std::ostringstream s;
+  s << "with lines lw " << width << " dt " << dash << " lc rgb '" << colour << "'";
+  return s.str();
+}
+
+std::string formatWindow(double window) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g s", window);
+  return buf;
+}
+
+// The velocity-tracking panel: ±1σ band, moving average, command.
+Panel trackingPanel(const std::string& title, const std::string& ylabel,
+                    const std::vector<double>& t, const std::vector<double>& command,
+                    const std::vector<double>& measured, double window,
+                    const std::string& what) {
+  checkSameSize(what + " t", t.size(), "command", command.size());
+  checkSameSize(what + " t", t.size(), "measured", measured.size());
+  checkNonEmpty(what, t.size());
+  const MovingStats st = movingStats(t, measured, window);
+  std::vector<double> lo(t.size()), hi(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    lo[i] = st.mean[i] - st.stddev[i];
+    hi[i] = st.mean[i] + st.stddev[i];
+  }
+  Panel p;
+  p.title = title;
+  p.xlabel = "time [s]";
+  p.ylabel = ylabel;
+  p.settings = {kKeyOutside, "set lmargin 11"};  // stacked panels line up
+  Curve band;
+  band.title = "±1σ (" + formatWindow(window) + ")";
+  band.style = std::string("with filledcurves lc rgb '") + kBlue + "'";
+  band.using_spec = "1:2:3";
+  band.cols = {t, lo, hi};
+  p.curves.push_back(band);
+  p.curves.push_back(lineCurve("moving average (" + formatWindow(window) + ")", t, st.mean,
+                               lineStyle("black", 2)));
+  p.curves.push_back(lineCurve("command", t, command, lineStyle(kRed, 2.5)));
+  return p;
+}
+
+Panel phasePanel(const std::string& axis, const PhasePlane& plane) {
+  const std::string where = "phase portrait " + axis;
+  for (const auto& s : plane.steps) checkSeries(where + " step", s);
+  for (const auto& s : plane.nominal) checkSeries(where + " nominal", s);
+  if (plane.steps.empty() && plane.nominal.empty()) {
+    throw InputError(where + ": expected measured steps or a nominal orbit, got neither");
+  }
+  Panel p;
+  p.title = axis == "x" ? "sagittal (x)" : "frontal (y)";
+  p.xlabel = "COM " + axis + " relative to the stance foot [m]";
+  p.ylabel = "COM velocity " + axis + " [m/s]";
+  p.settings = {kKeyOutside};
+  if (!plane.steps.empty()) {
+    p.curves.push_back(segmentsCurve("simulated (" + std::to_string(plane.steps.size()) + " steps)",
+                                     plane.steps, lineStyle(kBlue, 1)));
+    Curve impacts;
+    impacts.title = "pre-impact state";
+    impacts.style = std::string("with points pt 7 ps 0.7 lc rgb '") + kBlue + "'";
+    impacts.cols.assign(2, {});
+    for (const auto& s : plane.steps) {
+      impacts.cols[0].push_back(s.x.back());
+      impacts.cols[1].push_back(s.y.back());
+    }
+    p.curves.push_back(impacts);
+  }
+  int dash = 1;
+  for (const auto& s : plane.nominal) {
+    p.curves.push_back(lineCurve(s.name, s.x, s.y, lineStyle(kRed, 3, dash)));
+    dash = dash == 1 ? 2 : 1;
+  }
+  return p;
+}
+
+// Unit of a gait output by its name: positions in m, everything else an angle in rad.
+std::string outputUnit(const std::string& name) {
+  return name.rfind("com_", 0) == 0 || name.rfind("swing_", 0) == 0 ? "m" : "rad";
+}
+
+// A grid of small panels, about 4:3 overall.
+Figure smallMultiples(const std::string& title, std::vector<Panel> panels) {
+  Figure f;
+  f.title = title;
+  const int n = static_cast<int>(panels.size());
+  f.cols = std::max(1, static_cast<int>(std::ceil(std::sqrt(n * 1.3))));
+  f.rows = (n + f.cols - 1) / f.cols;
+  f.width = 380 * f.cols + 40;
+  f.height = 270 * f.rows + 60;
+  f.font_size = 10;
+  f.panels = std::move(panels);
+  return f;
+}
+
+std::string gaitTitle(const Gait& g) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s gait, vx = %.2f m/s, vy = %.2f m/s, period %.3g s",
+                g.model.empty() ? "unnamed" : g.model.c_str(), g.vx, g.vy, g.period);
+  return buf;
+}
+
+std::vector<double> column(const Eigen::MatrixXd& m, int c) {
+  return std::vector<double>(m.col(c).data(), m.col(c).data() + m.rows());
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+
+MovingStats movingStats(const std::vector<double>& t, const std::vector<double>& y, double window) {
+  checkSameSize("movingStats t", t.size(), "y", y.size());
+  if (!(window > 0)) {
+    throw InputError("movingStats: expected a window > 0 s, got " + number(window));
+  }
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i] < t[i - 1]) {
+      throw InputError("movingStats: expected a non-decreasing t, got t[" + std::to_string(i) +
+                       "] = " + number(t[i]) + " after " + number(t[i - 1]));
+    }
+  }
+  const std::size_t n = t.size();
+  MovingStats st;
+  st.mean.assign(n, kNaN);
+  st.stddev.assign(n, kNaN);
+  // Prefix sums of (y − ref) and (y − ref)² over finite samples; ref (the overall mean)
+  // keeps the variance E[(y−ref)²] − (E[y−ref])² free of cancellation.
+  double ref = 0;
+  std::size_t finite = 0;
+  for (double v : y) {
+    if (std::isfinite(v)) {
+      ref += v;
+      ++finite;
+    }
+  }
+  ref = finite ? ref / static_cast<double>(finite) : 0.0;
+  std::vector<double> s1(n + 1, 0.0), s2(n + 1, 0.0);
+  std::vector<std::size_t> cnt(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool ok = std::isfinite(y[i]);
+    const double d = ok ? y[i] - ref : 0.0;
+    s1[i + 1] = s1[i] + d;
+    s2[i + 1] = s2[i] + d * d;
+    cnt[i + 1] = cnt[i] + (ok ? 1 : 0);
+  }
+  // Two pointers: [lo, hi) is the window of sample i.
+  const double half = 0.5 * window;
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (lo < n && t[lo] < t[i] - half) ++lo;
+    while (hi < n && t[hi] <= t[i] + half) ++hi;
+    const std::size_t c = cnt[hi] - cnt[lo];
+    if (c == 0) continue;
+    const double m = (s1[hi] - s1[lo]) / static_cast<double>(c);
+    const double var = (s2[hi] - s2[lo]) / static_cast<double>(c) - m * m;
+    st.mean[i] = ref + m;
+    st.stddev[i] = std::sqrt(std::max(0.0, var));
+  }
+  return st;
+}
+
+void plotPhasePortrait(const fs::path& file, const std::string& title, const PhasePlane& x,
+                       const PhasePlane& y) {
+  Figure f;
+  f.title = title;
+  f.width = 1800;
+  f.height = 650;
+  f.rows = 1;
+  f.cols = 2;
+  f.panels = {phasePanel("x", x), phasePanel("y", y)};
+  render(file, f);
+}
+
+std::vector<Series> splitSteps(const std::vector<double>& p, const std::vector<double>& v,
+                               const std::vector<int>& step_index, std::size_t last_steps) {
+  checkSameSize("splitSteps p", p.size(), "v", v.size());
+  checkSameSize("splitSteps p", p.size(), "step_index", step_index.size());
+  std::vector<Series> steps;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (i == 0 || step_index[i] != step_index[i - 1]) steps.emplace_back();
+    steps.back().x.push_back(p[i]);
+    steps.back().y.push_back(v[i]);
+  }
+  if (last_steps > 0 && steps.size() > last_steps) {
+    steps.erase(steps.begin(), steps.end() - static_cast<std::ptrdiff_t>(last_steps));
+  }
+  return steps;
+}
+
+NominalOrbit nominalOrbit(const Gait& gait) {
+  if (gait.com.rows() == 0 || gait.com_vel.rows() == 0 || gait.com.cols() < 2 ||
+      gait.com_vel.cols() < 2) {
+    throw InputError("nominalOrbit: the gait has no com / com_vel node trajectories");
+  }
+  checkSameSize("nominalOrbit com", static_cast<std::size_t>(gait.com.rows()), "com_vel",
+                static_cast<std::size_t>(gait.com_vel.rows()));
+  NominalOrbit o;
+  const std::string other = gait.stance == "left" ? "right" : "left";
+  o.x.push_back({"HZD gait", column(gait.com, 0), column(gait.com_vel, 0)});
+  Series y{"HZD, " + gait.stance + " stance", column(gait.com, 1), column(gait.com_vel, 1)};
+  Series ym{"HZD, " + other + " stance", y.x, y.y};
+  for (auto& v : ym.x) v = -v;
+  for (auto& v : ym.y) v = -v;
+  o.y = {y, ym};
+  return o;
+}
+
+void plotVelocityTracking(const fs::path& file, const std::string& title,
+                          const std::vector<double>& t, const std::vector<double>& command,
+                          const std::vector<double>& measured, double window) {
+  Figure f;
+  f.title = title;
+  f.width = 1300;
+  f.height = 600;
+  f.panels = {trackingPanel(title, "COM velocity x [m/s]", t, command, measured, window,
+                            "velocity tracking")};
+  render(file, f);
+}
+
+void plotTerrainTracking(const fs::path& file, const std::string& title,
+                         const std::vector<double>& t, const std::vector<double>& cmd_vx,
+                         const std::vector<double>& vx, const std::vector<double>& cmd_vy,
+                         const std::vector<double>& vy, double window) {
+  Figure f;
+  f.title = title;
+  f.width = 1300;
+  f.height = 900;
+  f.rows = 2;
+  f.cols = 1;
+  f.panels = {trackingPanel("a) velocity x", "COM velocity x [m/s]", t, cmd_vx, vx, window, "vx"),
+              trackingPanel("b) velocity y", "COM velocity y [m/s]", t, cmd_vy, vy, window, "vy")};
+  render(file, f);
+}
+
+void plotPushRecovery(const fs::path& file, const std::string& title, const std::vector<double>& t,
+                      const std::vector<double>& lateral_velocity,
+                      const std::vector<double>& step_times, const std::vector<double>& step_widths,
+                      const std::vector<PushWindow>& pushes) {
+  checkSameSize("push recovery t", t.size(), "lateral_velocity", lateral_velocity.size());
+  checkNonEmpty("push recovery t", t.size());
+  checkSameSize("push recovery step_times", step_times.size(), "step_widths", step_widths.size());
+  checkNonEmpty("push recovery step_times", step_times.size());
+  // A common time axis, so the panels line up.
+  double t0 = std::min(t.front(), step_times.front()), t1 = std::max(t.back(), step_times.back());
+  if (!(t1 > t0)) t1 = t0 + 1;
+  std::vector<std::string> common = {"set xrange [" + number(t0) + ":" + number(t1) + "]",
+                                     "set lmargin 11", "set rmargin 34", kKeyOutside};
+  int id = 1;
+  for (const PushWindow& w : pushes) {
+    if (!(w.t_end >= w.t_start)) {
+      throw InputError("push recovery: push window [" + number(w.t_start) + ", " +
+                       number(w.t_end) + "]: expected t_end >= t_start");
+    }
+    // At least 1/400 of the axis wide, so that a 0.1 s push is visible on a 20 s axis.
+    const double mid = 0.5 * (w.t_start + w.t_end);
+    const double half = std::max(0.5 * (w.t_end - w.t_start), (t1 - t0) / 800);
+    common.push_back("set object " + std::to_string(id++) + " rect from " + number(mid - half) +
+                     ", graph 0 to " + number(mid + half) + ", graph 1 behind fc rgb '" + kOrange +
+                     "' fs transparent solid 0.35 noborder");
+  }
+  Curve push_key;
+  push_key.title = "push";
+  push_key.style = std::string("with filledcurves fc rgb '") + kOrange + "' fs transparent solid 0.35";
+
+  Panel vel;
+  vel.title = "a) lateral velocity";
+  vel.xlabel = "time [s]";
+  vel.ylabel = "COM velocity y [m/s]";
+  vel.settings = common;
+  vel.curves.push_back(lineCurve("measured", t, lateral_velocity, lineStyle(kBlue, 1.5)));
+  if (!pushes.empty()) vel.curves.push_back(push_key);
+
+  Panel width;
+  width.title = "b) step width";
+  width.xlabel = "time [s]";
+  width.ylabel = "step width [m]";
+  width.settings = common;
+  width.curves.push_back(lineCurve("step width at touchdown", step_times, step_widths,
+                                   "with linespoints pt 7 ps 0.8 lw 1.5 lc rgb 'black'"));
+  if (!pushes.empty()) width.curves.push_back(push_key);
+
+  Figure f;
+  f.title = title;
+  f.width = 1300;
+  f.height = 900;
+  f.rows = 2;
+  f.cols = 1;
+  f.panels = {vel, width};
+  render(file, f);
+}
+
+std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
+  if (!fs::is_directory(dir)) {
+    throw InputError(dir.string() + ": expected an existing directory");
+  }
+  const std::string title = gaitTitle(gait);
+  std::vector<fs::path> written;
+
+  // Outputs: each Bézier curve over τ, with its control points at τ_i = i / n.
+  if (gait.outputs.empty()) throw InputError("plotGait: the gait has no outputs");
+  std::vector<Panel> panels;
+  constexpr int kSamples = 201;
+  for (const BezierOutput& o : gait.outputs) {
+    if (o.coeffs.empty()) throw InputError("plotGait: output '" + o.name + "' has no coefficients");
+    std::vector<double> tau(kSamples), val(kSamples);
+    for (int k = 0; k < kSamples; ++k) {
+      tau[k] = k / double(kSamples - 1);
+      val[k] = bezier(o.coeffs, tau[k]);
+    }
+    const int n = static_cast<int>(o.coeffs.size()) - 1;
+    std::vector<double> ctau(o.coeffs.size());
+    for (int i = 0; i <= n; ++i) ctau[i] = n > 0 ? i / double(n) : 0.0;
+    Panel p;
+    p.title = o.name;
+    p.xlabel = "phase τ = t / T";
+    p.ylabel = o.name + " [" + outputUnit(o.name) + "]";
+    p.settings = {"set key off", "set xrange [0:1]"};
+    p.curves.push_back(lineCurve("", tau, val, lineStyle(kBlue, 2)));
+    p.curves.push_back(
+        lineCurve("", ctau, o.coeffs, std::string("with points pt 6 ps 0.8 lc rgb '") + kRed + "'"));
+    panels.push_back(p);
+  }
+  const fs::path outputs = dir / "outputs.png";
+  render(outputs, smallMultiples(title + ": outputs (Bézier curves; circles: coefficients)", panels));
+  written.push_back(outputs);
+
+  const std::size_t nodes = static_cast<std::size_t>(gait.time.size());
+  const std::vector<double> t(gait.time.data(), gait.time.data() + gait.time.size());
+  auto nodePanels = [&](const Eigen::MatrixXd& m, int first_col,
+                        const std::vector<std::string>& names, const std::string& unit) {
+    std::vector<Panel> ps;
+    for (int c = first_col; c < m.cols(); ++c) {
+      const std::size_t k = static_cast<std::size_t>(c - first_col);
+      const std::string name = k < names.size() ? names[k] : "column " + std::to_string(c);
+      Panel p;
+      p.title = name;
+      p.xlabel = "time [s]";
+      p.ylabel = unit;
+      p.settings = {"set key off", "set xrange [*:*]"};
+      p.curves.push_back(lineCurve("", t, column(m, c), "with linespoints pt 7 ps 0.4 lw 1.5 lc rgb '" +
+                                                            std::string(kBlue) + "'"));
+      ps.push_back(p);
+    }
+    return ps;
+  };
+
+  // Joint angles: the coordinates after the floating base (the last nu of them).
+  if (gait.q.rows() > 0) {
+    checkSameSize("plotGait time", nodes, "q rows", static_cast<std::size_t>(gait.q.rows()));
+    const int nu = static_cast<int>(gait.actuators.size());
+    const int first = gait.q.cols() > nu && nu > 0 ? static_cast<int>(gait.q.cols()) - nu : 0;
+    std::vector<std::string> names;
+    for (int c = first; c < gait.q.cols(); ++c) {
+      names.push_back(c < static_cast<int>(gait.coordinates.size()) ? gait.coordinates[c]
+                                                                      : "q" + std::to_string(c));
+    }
+    const fs::path joints = dir / "joints.png";
+    render(joints, smallMultiples(title + ": joint angles", nodePanels(gait.q, first, names, "angle [rad]")));
+    written.push_back(joints);
+  }
+  if (gait.torque.rows() > 0) {
+    checkSameSize("plotGait time", nodes, "torque rows", static_cast<std::size_t>(gait.torque.rows()));
+    const fs::path torques = dir / "torques.png";
+    render(torques, smallMultiples(title + ": joint torques",
+                                   nodePanels(gait.torque, 0, gait.actuators, "torque [N m]")));
+    written.push_back(torques);
+  }
+  if (gait.com.rows() > 0 && gait.com_vel.rows() > 0) {
+    const NominalOrbit o = nominalOrbit(gait);
+    const fs::path com = dir / "com.png";
+    plotPhasePortrait(com, title + ": nominal COM orbit", PhasePlane{{}, o.x}, PhasePlane{{}, o.y});
+    written.push_back(com);
+  }
+  return written;
+}
+
+}  // namespace hzdhlip::viz
