@@ -477,6 +477,8 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
                   cmd.yaw_rate + mir * I.outDot(kYaw, tc) / T};
   // Joint tasks: the gait's joint outputs (mirrored in right stance); the hip yaws turn: the
   // stance leg keeps its world yaw from touchdown, the swing leg pre-rotates by half a step.
+  const double yaw_err = wrapAngle(yaw_meas - tg.torso_rpy.z());          // torso yaw error [rad]
+  const double yawd_err = s.qd[I.base + 5] - rt.torso_rpy.z();           // and its rate
   const auto& tasks = I.tasks[side];
   for (size_t k = 0; k < tasks.size(); ++k) {
     const auto& jt = tasks[k];
@@ -487,11 +489,18 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
       vd = sg * I.outDot(kNumStd + jt.slot, tc) / T;
     }
     if (jt.role == 1) {
-      v = I.stance_yaw_td - (st.heading - I.heading_td);
-      vd = -cmd.yaw_rate;
+      // Stance hip yaw: keep the stance leg's world yaw (torso yaw + hip yaw) and turn the
+      // torso to its target: the hip-yaw torque yaws the torso against the leg, which may
+      // spin on its point foot.
+      // Blended with the touchdown value (fraction stance_yaw_feedback of the feedback).
+      const double kf = I.cfg.stance_yaw_feedback;
+      v = (1 - kf) * (I.stance_yaw_td - (st.heading - I.heading_td)) + kf * (yaw_err + s.q[jt.coord]);
+      vd = (1 - kf) * (-cmd.yaw_rate) + kf * (yawd_err + s.qd[jt.coord]);
     } else if (jt.role == 2) {
-      v += tc * cmd.yaw_rate * T / 2;
-      vd += tau < 1.0 ? cmd.yaw_rate / 2 : 0.0;
+      // Swing hip yaw: the swing leg's world yaw follows the heading, pre-rotated by half a
+      // step's turn, whatever the torso's yaw error.
+      v += tc * cmd.yaw_rate * T / 2 - I.cfg.swing_yaw_feedback * yaw_err;
+      vd += (tau < 1.0 ? cmd.yaw_rate / 2 : 0.0) - I.cfg.swing_yaw_feedback * yawd_err;
     }
     tg.joints[k] = v;
     rt.joints[k] = vd;

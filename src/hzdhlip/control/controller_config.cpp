@@ -46,6 +46,8 @@ void ControllerConfig::validate() const {
   require(step_x_max > 0, "step_x_max", "a positive number", step_x_max);
   require(step_y_min >= 0, "step_y_min", "a number >= 0", step_y_min);
   require(step_y_max > step_y_min, "step_y_max", "a number > step_y_min", step_y_max);
+  require(stance_yaw_feedback >= 0 && stance_yaw_feedback <= 1, "stance_yaw_feedback", "a number in [0, 1]", stance_yaw_feedback);
+  require(swing_yaw_feedback >= 0 && swing_yaw_feedback <= 1, "swing_yaw_feedback", "a number in [0, 1]", swing_yaw_feedback);
   require(min_phase > 0 && min_phase < 1, "min_phase", "a number in (0, 1)", min_phase);
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
   require(touchdown_height >= 0, "touchdown_height", "a number >= 0", touchdown_height);
@@ -112,6 +114,8 @@ ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
       else if (k == "step_y_min") c.step_y_min = dbl(v, k);
       else if (k == "step_y_max") c.step_y_max = dbl(v, k);
       else if (k == "com_height_for_hlip") c.com_height_for_hlip = dbl(v, k);
+      else if (k == "stance_yaw_feedback") c.stance_yaw_feedback = dbl(v, k);
+      else if (k == "swing_yaw_feedback") c.swing_yaw_feedback = dbl(v, k);
       else if (k == "min_phase") c.min_phase = dbl(v, k);
       else if (k == "max_phase") c.max_phase = dbl(v, k);
       else if (k == "touchdown_height") c.touchdown_height = dbl(v, k);

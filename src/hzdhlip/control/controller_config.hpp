@@ -34,6 +34,12 @@ struct ControllerConfig {
   // --- Outputs ---------------------------------------------------------------------------
   double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
   double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
+  // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
+  double stance_yaw_feedback = 0.0;   // 0: the stance hip yaw holds its touchdown angle (minus
+                                      //   the heading's turn); 1: it holds the stance leg's world
+                                      //   yaw and servos the torso yaw to the heading
+  double swing_yaw_feedback = 0.0;    // 0: swing hip yaw relative to the torso; 1: the swing
+                                      //   leg's world yaw follows the heading
   // --- Inverse kinematics ----------------------------------------------------------------
   int ik_iterations = 2;              // Newton iterations per tick (from the measured q)
   double ik_damping = 1e-3;           // μ of the damped least squares

@@ -1,0 +1,259 @@
+// The controller's pieces on the bundled ADAM: task-space IK against forward kinematics
+// (MuJoCo's), the H-LIP step law on the predicted pre-impact state, gait blending, the
+// safe stop, and no heap allocation per tick.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <new>
+
+#include "hzdhlip/control/controller.hpp"
+#include "hzdhlip/control/controller_config.hpp"
+#include "hzdhlip/control/gait_synth.hpp"
+#include "hzdhlip/control/ik.hpp"
+#include "hzdhlip/dynamics/algorithms.hpp"
+#include "hzdhlip/hlip/hlip.hpp"
+#include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/sim/simulator.hpp"
+#include "hzdhlip/util/error.hpp"
+
+// Counting global operator new (this test binary only): lets a test assert that a block of
+// code does not touch the heap.
+namespace {
+std::atomic<bool> g_count_allocs{false};
+std::atomic<long> g_allocs{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace hzdhlip::control {
+namespace {
+
+struct Adam {
+  RobotConfig robot = loadRobotConfig(defaultRobotConfigPath());
+  MjModelPtr mj = loadMujocoModel(robot.model);
+  dyn::Model model = dyn::buildModel(mj.get());
+  GaitLibrary lib = loadGaitLibrary(sim::defaultLibraryPath());
+};
+
+const Adam& adam() {
+  static const Adam a;
+  return a;
+}
+
+// Standing, left foot at the origin, with a forward velocity.
+RobotState standingState(double vx = 0.0) {
+  const auto& a = adam();
+  RobotState s;
+  s.q = standingPosture(a.model, a.robot);
+  s.qd = Eigen::VectorXd::Zero(a.model.n);
+  s.qd[0] = vx;
+  s.contact_known = true;
+  s.contact[0] = s.contact[1] = true;
+  return s;
+}
+
+TEST(ControlIk, SolveThenMujocoForwardKinematicsReproducesTheTargets) {
+  const auto& a = adam();
+  std::vector<int> joint_tasks = {a.model.coordinate("left_hip_yaw"), a.model.coordinate("right_hip_yaw"),
+                                  a.model.coordinate("left_shoulder_pitch")};
+  TaskIk ik(a.model, a.robot, joint_tasks);
+  IkTargets tg = ik.makeTargets();
+  tg.stance = Side::Left;
+  tg.stance_foot = {0.0, 0.08, 0.0};
+  tg.swing_foot = {0.12, -0.09, 0.05};
+  tg.com = {0.03, 0.0, 0.57};
+  tg.torso_rpy = {0.02, 0.05, 0.1};
+  tg.joints << 0.05, -0.03, -0.4;
+  Eigen::VectorXd q = standingPosture(a.model, a.robot);
+  const IkResult r = ik.solve(tg, q, 50, 1e-6, 1e-12);
+  ASSERT_LT(r.residual, 1e-10) << "after " << r.iterations << " iterations";
+  // Independent check with MuJoCo's kinematics.
+  auto d = makeData(a.mj.get());
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(a.model.n);
+  dyn::toMujoco(a.model, q, qd, d->qpos, d->qvel);
+  mj_kinematics(a.mj.get(), d.get());
+  mj_comPos(a.mj.get(), d.get());
+  auto site = [&](const std::string& name) {
+    return Eigen::Vector3d(d->site_xpos + 3 * mj_name2id(a.mj.get(), mjOBJ_SITE, name.c_str()));
+  };
+  EXPECT_LT((site("left_foot") - tg.stance_foot).norm(), 1e-9);
+  EXPECT_LT((site("right_foot") - tg.swing_foot).norm(), 1e-9);
+  EXPECT_LT((Eigen::Vector3d(d->subtree_com + 3 * 1) - tg.com).norm(), 1e-9);  // body 1 = torso: the robot
+  EXPECT_NEAR(q[a.model.coordinate("left_shoulder_pitch")], -0.4, 1e-10);
+}
+
+TEST(ControlIk, VelocitiesSolveTheRateTasks) {
+  const auto& a = adam();
+  TaskIk ik(a.model, a.robot, {a.model.coordinate("left_hip_yaw"), a.model.coordinate("right_hip_yaw")});
+  Eigen::VectorXd q = standingPosture(a.model, a.robot);
+  IkRates rt = ik.makeTargets();
+  rt.stance = Side::Right;
+  rt.swing_foot = {0.4, 0.05, 0.2};
+  rt.com = {0.1, -0.05, 0.0};
+  rt.torso_rpy = {0.0, 0.0, 0.3};
+  rt.joints << 0.1, 0.0;
+  Eigen::VectorXd qd(a.model.n), y0, y1;
+  ik.velocities(q, rt, qd, 0.0);
+  // Finite differences of the task values along qd.
+  const double h = 1e-7;
+  ik.taskValues(q - h * qd, Side::Right, y0);
+  ik.taskValues(q + h * qd, Side::Right, y1);
+  const Eigen::VectorXd ydot = (y1 - y0) / (2 * h);
+  EXPECT_LT(ydot.segment<3>(0).norm(), 1e-6);                              // stance foot still
+  EXPECT_LT((ydot.segment<3>(3) - rt.swing_foot).norm(), 1e-6);
+  EXPECT_LT((ydot.segment<3>(6) - rt.com).norm(), 1e-6);
+  EXPECT_LT((ydot.segment<3>(9) - rt.torso_rpy).norm(), 1e-6);
+}
+
+TEST(ControlController, StepLawActsOnThePredictedPreImpactState) {
+  const auto& a = adam();
+  Controller ctl(a.model, a.robot, a.lib, defaultControllerConfig());
+  RobotState s = standingState(0.2);
+  ctl.reset(s);
+  Eigen::VectorXd tau(a.model.nu);
+  Command cmd;
+  cmd.vx = 0.25;
+  s.t = 0.05;  // 0.2 of the step done
+  ctl.update(s, cmd, tau);
+  const ControllerStatus& st = ctl.status();
+  HlipParams hp;
+  hp.z0 = a.lib.gaits.front().z0;
+  hp.t_ssp = st.period;
+  const Hlip hl(hp);
+  const double t_rem = st.period - 0.05;
+  const HlipOrbitState p1 = hl.orbitP1(0.25);
+  const Eigen::RowVector2d K = hl.deadbeatGain();
+  const double expected = hl.stepFromCurrentState(st.com_rel.x(), st.com_vel.x(), t_rem, p1, K);
+  EXPECT_NEAR(st.step_raw.x(), expected, 1e-9);
+  EXPECT_NEAR(st.step_nominal.x(), 0.25 * st.period, 1e-12);  // ℓ_H = v T
+  // Not the gain on the current state.
+  const double on_current = Hlip::stepLength(p1.u, {st.com_rel.x(), st.com_vel.x()}, {p1.p, p1.v}, K);
+  EXPECT_GT(std::abs(st.step_raw.x() - on_current), 1e-3);
+  // Frontal, left stance: P2 with the step width, u_L = v_y T − W.
+  const HlipP2Orbit p2 = hl.orbitP2(0.0, a.lib.gaits.front().step_width);
+  EXPECT_NEAR(st.step_nominal.y(), p2.left.u, 1e-12);
+  EXPECT_NEAR(st.step_raw.y(), hl.stepFromCurrentState(st.com_rel.y(), st.com_vel.y(), t_rem, p2.left, K), 1e-9);
+  // Bounded: the step is within the configured bounds.
+  EXPECT_LE(std::abs(st.step.x()), defaultControllerConfig().step_x_max + 1e-12);
+}
+
+TEST(ControlController, BlendsTheTwoNearestGaitsAndClamps) {
+  const auto& a = adam();
+  Controller ctl(a.model, a.robot, a.lib, defaultControllerConfig());
+  RobotState s = standingState();
+  ctl.reset(s);
+  Eigen::VectorXd tau(a.model.nu);
+  for (double vx : {0.0, 0.13, 0.45}) {
+    ctl.update(s, {vx, 0.0, 0.0}, tau);
+    EXPECT_NEAR(ctl.status().gait_vx, vx, 1e-12);
+    EXPECT_FALSE(ctl.status().command_clamped);
+  }
+  const double vmax = a.lib.gaits.back().vx, vmin = a.lib.gaits.front().vx;
+  ctl.update(s, {vmax + 0.5, 0.0, 0.0}, tau);
+  EXPECT_TRUE(ctl.status().command_clamped);
+  EXPECT_NEAR(ctl.status().gait_vx, vmax, 1e-12);
+  ctl.update(s, {vmin - 0.5, 0.0, 0.0}, tau);
+  EXPECT_NEAR(ctl.status().gait_vx, vmin, 1e-12);
+}
+
+TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
+  const auto& a = adam();
+  Controller ctl(a.model, a.robot, a.lib, defaultControllerConfig());
+  RobotState s = standingState(0.3);
+  ctl.reset(s);
+  Eigen::VectorXd tau(a.model.nu);
+  Command cmd{0.3, 0.1, 0.2};
+  ctl.update(s, cmd, tau);  // warm up
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int k = 1; k <= 300; ++k) {
+    s.t = 0.001 * k;
+    s.contact[1] = k > 200;  // a touchdown on the way
+    ctl.update(s, cmd, tau);
+  }
+  g_count_allocs = false;
+  EXPECT_EQ(g_allocs.load(), 0) << "heap allocations in 300 update() ticks";
+  EXPECT_GE(ctl.status().steps, 1);
+  for (int i = 0; i < a.model.nu; ++i) {
+    EXPECT_TRUE(std::isfinite(tau[i]));
+    EXPECT_LE(std::abs(tau[i]), a.model.torque_limit[i] + 1e-12);
+  }
+}
+
+TEST(ControlController, NonFiniteStateGivesTheSafeStop) {
+  const auto& a = adam();
+  Controller ctl(a.model, a.robot, a.lib, defaultControllerConfig());
+  RobotState s = standingState();
+  ctl.reset(s);
+  Eigen::VectorXd tau(a.model.nu);
+  s.q[3] = std::numeric_limits<double>::quiet_NaN();
+  s.qd[8] = 2.0;
+  EXPECT_NO_THROW(ctl.update(s, {}, tau));
+  EXPECT_TRUE(ctl.status().safe_stop);
+  EXPECT_TRUE(tau.allFinite());
+  EXPECT_LT(tau[a.model.actuator("left_hip_pitch")], 0.0);  // damping against q̇ > 0
+  // Latched until reset.
+  s.q[3] = 0.0;
+  ctl.update(s, {}, tau);
+  EXPECT_TRUE(ctl.status().safe_stop);
+  ctl.reset(s);
+  ctl.update(s, {}, tau);
+  EXPECT_FALSE(ctl.status().safe_stop);
+}
+
+TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
+  EXPECT_NO_THROW(loadControllerConfig(defaultControllerConfigPath()));
+  const auto dir = std::filesystem::temp_directory_path();
+  auto write = [&](const std::string& text) {
+    const auto f = dir / "hzdhlip_ctl_test.yaml";
+    std::ofstream(f) << text;
+    return f;
+  };
+  try {
+    loadControllerConfig(write("step_wdth: 0.1\n"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("step_wdth"), std::string::npos) << e.what();
+  }
+  try {
+    loadControllerConfig(write("step_x_max: -1\n"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("step_x_max"), std::string::npos) << e.what();
+  }
+  // The LQR option builds (its closed-loop eigenvalues are checked at construction).
+  const auto& a = adam();
+  ControllerConfig c = defaultControllerConfig();
+  c.gain = "lqr";
+  EXPECT_NO_THROW(Controller(a.model, a.robot, a.lib, c));
+}
+
+TEST(ControlGaitSynth, NodesSatisfyTheOutputsAndTheHlipOrbit) {
+  const auto& a = adam();
+  const Gait g = synthesiseGait(a.model, a.robot, 0.3);
+  HlipParams hp;
+  hp.z0 = g.z0;
+  hp.t_ssp = g.period;
+  const Hlip hl(hp);
+  const HlipOrbitState p1 = hl.orbitP1(0.3);
+  const int N = static_cast<int>(g.time.size());
+  EXPECT_NEAR(g.com(N - 1, 0), p1.p, 1e-6);  // pre-impact COM on the P1 orbit
+  EXPECT_NEAR(g.com_vel(N - 1, 0), p1.v, 1e-6);
+  for (int k = 0; k < N; ++k) EXPECT_NEAR(g.com(k, 2), g.z0, 1e-6);
+  EXPECT_EQ(g.output("swing_x").coeffs.front(), -p1.u);
+  EXPECT_EQ(g.output("swing_x").coeffs.back(), p1.u);
+  EXPECT_EQ(g.solver.status, "synthetic");
+}
+
+}  // namespace
+}  // namespace hzdhlip::control

@@ -1,0 +1,68 @@
+// The scenario format: keys, errors naming the key, the command table.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/files.hpp"
+
+namespace hzdhlip::sim {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseScenario(yaml, "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SimScenario, ParsesTheIssueExample) {
+  const Scenario s = parseScenario(R"(
+duration: 20.0
+command:
+  - [0.0, 0.0, 0.0, 0.0]
+  - [4.0, 0.5, 0.0, 0.0]
+pushes:
+  - {t: 8.0, force: [0, 60, 0], duration: 0.1}
+terrain: {type: flat}
+estimator: truth
+seed: 0
+)", "s.yaml");
+  EXPECT_EQ(s.duration, 20.0);
+  ASSERT_EQ(s.command.size(), 2u);
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].force.y(), 60.0);
+  EXPECT_NEAR(s.commandAt(2.0).vx, 0.25, 1e-15);  // piecewise linear
+  EXPECT_NEAR(s.commandAt(9.0).vx, 0.5, 1e-15);   // held after the last row
+}
+
+TEST(SimScenario, ErrorsNameTheKey) {
+  EXPECT_NE(errorOf("duration: 1\nduraton: 2\n").find("'duraton'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: -1\n").find("'duration'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncommand: [[0, 1, 2]]\n").find("'command[0]'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncommand: [[1, 0, 0, 0], [0, 0, 0, 0]]\n").find("'command[1]'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\npushes: [{t: 1, force: [0, 1], duration: 0.1}]\n").find("pushes[0].force"),
+            std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\npushes: [{t: 1, force: [0, 1, 0], duration: 0.1, where: 1}]\n").find("pushes[0].where"),
+            std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nterrain: {type: rough}\n").find("not supported yet"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nestimator: kalman\n").find("'estimator'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nseed: 1.5\n").find("'seed'"), std::string::npos);
+  EXPECT_NE(errorOf("command: [[0, 0, 0, 0]]\n").find("duration"), std::string::npos);
+}
+
+TEST(SimScenario, BundledScenariosLoad) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dataDir() / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadScenario(e.path())) << e.path();
+    ++count;
+  }
+  EXPECT_GE(count, 6);
+}
+
+}  // namespace
+}  // namespace hzdhlip::sim
