@@ -112,12 +112,13 @@ TEST(VizMovingStats, RejectsBadInput) {
 }
 
 TEST(VizPhase, SplitStepsAndNominalOrbit) {
-  const auto steps = splitSteps({0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}, {0, 0, 1, 1, 2});
+  const auto steps = splitSteps({0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}, {0, 0, 1, 1, 2}, 0, false);
   ASSERT_EQ(steps.size(), 3u);
   EXPECT_EQ(steps[1].x, (std::vector<double>{2, 3}));
   EXPECT_EQ(steps[2].y, (std::vector<double>{9}));
-  const auto last = splitSteps({0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}, {0, 0, 1, 1, 2}, 2);
-  ASSERT_EQ(last.size(), 2u);
+  // By default the step under way at the end is dropped; then the last 1 is kept.
+  const auto last = splitSteps({0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}, {0, 0, 1, 1, 2}, 1);
+  ASSERT_EQ(last.size(), 1u);
   EXPECT_EQ(last[0].x, (std::vector<double>{2, 3}));
   EXPECT_THROW(splitSteps({0, 1}, {0, 1}, {0}), InputError);
 

@@ -378,7 +378,8 @@ void plotPhasePortrait(const fs::path& file, const std::string& title, const Pha
 }
 
 std::vector<Series> splitSteps(const std::vector<double>& p, const std::vector<double>& v,
-                               const std::vector<int>& step_index, std::size_t last_steps) {
+                               const std::vector<int>& step_index, std::size_t last_steps,
+                               bool drop_unfinished) {
   checkSameSize("splitSteps p", p.size(), "v", v.size());
   checkSameSize("splitSteps p", p.size(), "step_index", step_index.size());
   std::vector<Series> steps;
@@ -387,6 +388,7 @@ std::vector<Series> splitSteps(const std::vector<double>& p, const std::vector<d
     steps.back().x.push_back(p[i]);
     steps.back().y.push_back(v[i]);
   }
+  if (drop_unfinished && !steps.empty()) steps.pop_back();
   if (last_steps > 0 && steps.size() > last_steps) {
     steps.erase(steps.begin(), steps.end() - static_cast<std::ptrdiff_t>(last_steps));
   }

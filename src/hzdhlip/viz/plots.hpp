@@ -55,10 +55,13 @@ void plotPhasePortrait(const std::filesystem::path& file, const std::string& tit
                        const PhasePlane& x, const PhasePlane& y);
 
 // Splits per-tick samples (p_i, v_i) into one Series per step: a new Series starts where
-// step_index changes. With last_steps > 0 only the last `last_steps` steps are kept.
-// Throws InputError when the three vectors differ in length.
+// step_index changes. With drop_unfinished the last step (still under way when the samples
+// end, so its last sample is no pre-impact state) is left out. Then, with last_steps > 0,
+// only the last `last_steps` steps are kept. Throws InputError when the three vectors
+// differ in length.
 std::vector<Series> splitSteps(const std::vector<double>& p, const std::vector<double>& v,
-                               const std::vector<int>& step_index, std::size_t last_steps = 0);
+                               const std::vector<int>& step_index, std::size_t last_steps = 0,
+                               bool drop_unfinished = true);
 
 // The nominal orbit of a gait from its node trajectories com and com_vel (relative to the
 // stance foot): x is one curve; y is the period-2 orbit, the optimised step and its mirror
