@@ -1,13 +1,14 @@
 # Controller settings for ADAM (keys: docs/controller.md). Same values as the built-in
-# defaults (defaultControllerConfig()).
+# defaults (defaultControllerConfig()). Tuned in MuJoCo with the synthetic library.
 gain: deadbeat
 step_filter_time: 0.01
 step_x_max: 0.25
-step_y_min: 0.08
-step_y_max: 0.35
+step_y_min: 0.03
+step_y_max: 0.45
 min_phase: 0.75
 max_phase: 1.25
+arm_yaw_gain: 3.0
 gravity_compensation: true
-stance_gains: {hip_yaw: [60, 1.5], hip_roll: [250, 4], hip_pitch: [250, 4], knee_pitch: [250, 4]}
+stance_gains: {hip_yaw: [60, 1.5], hip_roll: [400, 6], hip_pitch: [400, 6], knee_pitch: [400, 6]}
 swing_gains: {hip_yaw: [60, 1.5], hip_roll: [150, 3], hip_pitch: [150, 3], knee_pitch: [150, 3]}
 default_gain: [40, 1.0]

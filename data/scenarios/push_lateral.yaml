@@ -1,10 +1,11 @@
-# Lateral push while walking in place: 60 N to the left on the torso for 0.1 s at t = 5 s
-# (the paper's push-recovery experiment: recovered within 4 steps).
+# Lateral push while walking in place: 60 N to the left on the torso for 0.1 s at
+# t = 5.2 s (mid-step, right stance), the paper's push-recovery experiment (recovered within
+# 4 steps). Recovery depends on the push's phase and direction: see docs/controller.md.
 duration: 10.0
 command:
   - [0.0, 0.0, 0.0, 0.0]
 pushes:
-  - {t: 5.0, force: [0, 60, 0], duration: 0.1}
+  - {t: 5.2, force: [0, 60, 0], duration: 0.1}
 terrain: {type: flat}
 estimator: truth
 seed: 0

@@ -67,6 +67,7 @@ struct Controller::Impl {
     int coord;
     int slot;
     int role;
+    double arm_sign = 0;  // +1 left arm, −1 right arm joint of arm_yaw_joint, else 0
   };
   std::vector<JointTask> tasks[2];
   std::unique_ptr<TaskIk> ik[2];
@@ -203,7 +204,12 @@ void Controller::Impl::build() {
       for (auto& t : tasks[side]) if (t.coord == hip_yaw[hs]) { t.role = role; found = true; }
       if (!found) tasks[side].push_back({hip_yaw[hs], -1, role});
     }
-    for (const auto& t : tasks[side]) coords.push_back(t.coord);
+    for (auto& t : tasks[side]) {
+      const std::string& nm = model.coordinate_names[t.coord];
+      if (nm == robot.left_prefix + cfg.arm_yaw_joint) t.arm_sign = 1.0;
+      if (nm == robot.right_prefix + cfg.arm_yaw_joint) t.arm_sign = -1.0;
+      coords.push_back(t.coord);
+    }
     ik[side] = std::make_unique<TaskIk>(model, robot, coords);
     targets[side] = ik[side]->makeTargets();
     rates[side] = ik[side]->makeTargets();
@@ -436,9 +442,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const double alpha = I.cfg.step_filter_time > 0 ? dt / (I.cfg.step_filter_time + dt) : 1.0;
   if (I.new_step) {
     st.step = st.step_raw;
-  } else {
+  } else if (tau < I.cfg.step_freeze_phase) {
     st.step += alpha * (st.step_raw - st.step);
-  }
+  }  // else: held for the rest of the step
   I.new_step = false;
   st.step.x() = std::clamp(st.step.x(), -I.cfg.step_x_max, I.cfg.step_x_max);
   // The swing foot lands on its own side: y·mir ∈ [−max, −min] in left stance (mir = 1).
@@ -447,9 +453,13 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   // Swing-foot reference (eq:swf_x_ref_theory, eq:swf_y_ref_theory), heading frame. The
   // gait is for left stance: swing_y and the lateral angles change sign in right stance.
   const double tc = std::clamp(tau, 0.0, 1.0);
+  // The horizontal swing runs on a faster phase that ends at swing_xy_end_phase, so that a
+  // slightly early touchdown still lands on the step.
+  const double txy = std::clamp(tau / I.cfg.swing_xy_end_phase, 0.0, 1.0);
+  const double txy_rate = tau < I.cfg.swing_xy_end_phase ? 1.0 / I.cfg.swing_xy_end_phase : 0.0;
   // (Mirrored coefficients are −b_y, which leaves b̄_y = b_y / b_y(0) unchanged.)
-  const SwingRef sx = swingXReference(I.coeffs[kSwingX], tc, I.swing_start.x(), st.step.x());
-  const SwingRef sy = swingYReference(I.coeffs[kSwingY], tc, I.swing_start.y(), st.step.y());
+  const SwingRef sx = swingXReference(I.coeffs[kSwingX], txy, I.swing_start.x(), st.step.x());
+  const SwingRef sy = swingYReference(I.coeffs[kSwingY], txy, I.swing_start.y(), st.step.y());
   const double sz = I.out(kSwingZ, tc) + I.cfg.swing_z_offset;
   const double sz_d = I.outDot(kSwingZ, tc) / T;
   st.swing_target = {sx.p, sy.p, sz};
@@ -468,7 +478,7 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   IkRates& rt = I.rates[side];
   rt.stance_foot.setZero();
   const Eigen::Vector2d rel(sx.p, sy.p);
-  const Eigen::Vector2d rel_d(sx.dp_dtau / T, sy.dp_dtau / T);
+  const Eigen::Vector2d rel_d(sx.dp_dtau * txy_rate / T, sy.dp_dtau * txy_rate / T);
   rt.swing_foot.head<2>() = R * rel_d + cmd.yaw_rate * Eigen::Vector2d(-(R * rel).y(), (R * rel).x());
   rt.swing_foot.z() = sz_d;
   rt.com.head<2>() = com_v.head<2>();
@@ -502,6 +512,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
       v += tc * cmd.yaw_rate * T / 2 - I.cfg.swing_yaw_feedback * yaw_err;
       vd += (tau < 1.0 ? cmd.yaw_rate / 2 : 0.0) - I.cfg.swing_yaw_feedback * yawd_err;
     }
+    // Differential arm swing against the torso's yaw error (reaction torque on the torso).
+    v += jt.arm_sign * I.cfg.arm_yaw_gain * yaw_err;
+    vd += jt.arm_sign * I.cfg.arm_yaw_gain * yawd_err;
     tg.joints[k] = v;
     rt.joints[k] = vd;
   }

@@ -48,6 +48,8 @@ void ControllerConfig::validate() const {
   require(step_y_max > step_y_min, "step_y_max", "a number > step_y_min", step_y_max);
   require(stance_yaw_feedback >= 0 && stance_yaw_feedback <= 1, "stance_yaw_feedback", "a number in [0, 1]", stance_yaw_feedback);
   require(swing_yaw_feedback >= 0 && swing_yaw_feedback <= 1, "swing_yaw_feedback", "a number in [0, 1]", swing_yaw_feedback);
+  require(step_freeze_phase > 0, "step_freeze_phase", "a positive number", step_freeze_phase);
+  require(swing_xy_end_phase > 0 && swing_xy_end_phase <= 1, "swing_xy_end_phase", "a number in (0, 1]", swing_xy_end_phase);
   require(min_phase > 0 && min_phase < 1, "min_phase", "a number in (0, 1)", min_phase);
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
   require(touchdown_height >= 0, "touchdown_height", "a number >= 0", touchdown_height);
@@ -67,9 +69,12 @@ void ControllerConfig::validate() const {
 
 ControllerConfig defaultControllerConfig() {
   ControllerConfig c;
-  c.stance_gains = {{"hip_yaw", {60, 1.5}}, {"hip_roll", {250, 4}}, {"hip_pitch", {250, 4}}, {"knee_pitch", {250, 4}}};
+  c.stance_gains = {{"hip_yaw", {60, 1.5}}, {"hip_roll", {400, 6}}, {"hip_pitch", {400, 6}}, {"knee_pitch", {400, 6}}};
   c.swing_gains = {{"hip_yaw", {60, 1.5}}, {"hip_roll", {150, 3}}, {"hip_pitch", {150, 3}}, {"knee_pitch", {150, 3}}};
   c.default_gain = {40, 1.0};
+  c.step_y_min = 0.03;
+  c.step_y_max = 0.45;
+  c.arm_yaw_gain = 3.0;
   return c;
 }
 
@@ -116,6 +121,10 @@ ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
       else if (k == "com_height_for_hlip") c.com_height_for_hlip = dbl(v, k);
       else if (k == "stance_yaw_feedback") c.stance_yaw_feedback = dbl(v, k);
       else if (k == "swing_yaw_feedback") c.swing_yaw_feedback = dbl(v, k);
+      else if (k == "step_freeze_phase") c.step_freeze_phase = dbl(v, k);
+      else if (k == "swing_xy_end_phase") c.swing_xy_end_phase = dbl(v, k);
+      else if (k == "arm_yaw_gain") c.arm_yaw_gain = dbl(v, k);
+      else if (k == "arm_yaw_joint") c.arm_yaw_joint = v.as<std::string>();
       else if (k == "min_phase") c.min_phase = dbl(v, k);
       else if (k == "max_phase") c.max_phase = dbl(v, k);
       else if (k == "touchdown_height") c.touchdown_height = dbl(v, k);

@@ -25,6 +25,7 @@ struct ControllerConfig {
   double step_x_max = 0.25;           // |ℓ_x| bound [m]
   double step_y_min = 0.08;           // lateral foot distance bounds: the swing foot lands at
   double step_y_max = 0.35;           //   least / at most this far to its own side [m]
+  double step_freeze_phase = 1.0;     // the step length is held from this phase τ on (1: never)
   double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
   // --- Timing and touchdown --------------------------------------------------------------
   double min_phase = 0.75;            // touchdown accepted only for τ ≥ min_phase
@@ -32,6 +33,7 @@ struct ControllerConfig {
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]
   // --- Outputs ---------------------------------------------------------------------------
+  double swing_xy_end_phase = 1.0;    // swing x/y reach the step at this τ (eqs run on τ / this)
   double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
   double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
   // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
@@ -40,6 +42,9 @@ struct ControllerConfig {
                                       //   yaw and servos the torso yaw to the heading
   double swing_yaw_feedback = 0.0;    // 0: swing hip yaw relative to the torso; 1: the swing
                                       //   leg's world yaw follows the heading
+  double arm_yaw_gain = 0.0;          // differential arm swing against the torso yaw error:
+                                      //   left/right `arm_yaw_joint` target ± gain · yaw error [rad/rad]
+  std::string arm_yaw_joint = "shoulder_pitch";
   // --- Inverse kinematics ----------------------------------------------------------------
   int ik_iterations = 2;              // Newton iterations per tick (from the measured q)
   double ik_damping = 1e-3;           // μ of the damped least squares
