@@ -19,7 +19,7 @@ weight_cot: 1.0
 max_iterations: 3000
 tolerance: 1.0e-6
 acceptable_tolerance: 1.0e-3
-constraint_tolerance: 1.0e-7
+constraint_tolerance: 1.0e-8
 max_violation: 1.0e-6
 lbfgs_memory: 20
 linear_solver: mumps

@@ -47,7 +47,7 @@ struct HzdConfig {
   int max_iterations = 3000;
   double tolerance = 1e-6;              // IPOPT tol (scaled NLP error)
   double acceptable_tolerance = 1e-3;   // IPOPT acceptable_tol
-  double constraint_tolerance = 1e-7;   // IPOPT constr_viol_tol (unscaled, absolute)
+  double constraint_tolerance = 1e-8;   // IPOPT constr_viol_tol (unscaled, absolute)
   double max_violation = 1e-6;          // a solve counts as solved only below this violation
   int lbfgs_memory = 20;                // limited_memory_max_history
   int print_level = 0;                  // IPOPT's own print level (0: ours only), to stderr

@@ -1,0 +1,113 @@
+// hzdhlip library: a gait library over a range of speeds, each gait warm-started from
+// its neighbour; written only when every speed solved.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "command.hpp"
+#include "hzdhlip/hzd/config.hpp"
+#include "hzdhlip/hzd/library.hpp"
+#include "hzdhlip/hzd/robot.hpp"
+#include "hzdhlip/model/robot_config.hpp"
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip::app {
+namespace {
+
+// [#####.....] 3/9  vx = 0.20 m/s  ...
+void printBar(int done, int total, const std::string& text) {
+  const int width = 20;
+  const int filled = total > 0 ? done * width / total : width;
+  std::fprintf(stderr, "\r[%s%s] %d/%d %s\033[K", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total, text.c_str());
+  std::fflush(stderr);
+}
+
+RunFn setupLibrary(CLI::App& sub) {
+  struct Opts {
+    std::string vx, robot, model, config, out;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  o->robot = defaultRobotConfigPath().string();
+  o->config = hzd::defaultHzdConfigPath().string();
+  sub.add_option("--vx", o->vx, "Speeds MIN:STEP:MAX [m/s] (or one speed)")->required();
+  sub.add_option("--robot", o->robot, "Robot file (feet, mirror, standing posture)")->capture_default_str();
+  sub.add_option("--model", o->model, "MuJoCo model (default: the robot file's)");
+  sub.add_option("--config", o->config, "Optimiser options (YAML)")->capture_default_str();
+  sub.add_option("--out", o->out, "Library file to write (.yaml or .json), only when all speeds solve")->required();
+  sub.add_flag("--json", o->json, "Print one JSON summary on stdout");
+  return [o]() {
+    const auto speeds = hzd::parseSpeedRange(o->vx);
+    const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
+    const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);
+    const auto ext = std::filesystem::path(o->out).extension().string();
+    if (ext != ".yaml" && ext != ".yml" && ext != ".json") {
+      throw InputError(o->out + ": unsupported file extension '" + ext + "' (expected .yaml, .yml or .json)");
+    }
+    std::string current;
+    int done_count = 0, total_count = static_cast<int>(speeds.size());
+    auto progress = [&](int done, int total, const hzd::LibraryEntry& e, bool finished) {
+      char buf[256];
+      done_count = done;
+      if (!finished) {
+        std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s (%s)", e.vx, e.warm_started ? "warm" : "cold");
+        current = buf;
+        printBar(done, total, current);
+        return;
+      }
+      std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s: %s, %d iterations, %.1f s, violation %.1e%s", e.vx,
+                    e.solution.status.c_str(), e.solution.iterations, e.solution.seconds,
+                    e.solution.constraint_violation, e.retried_cold ? " (cold retry)" : "");
+      printBar(done, total, buf);
+      std::fprintf(stderr, "\n");
+    };
+    auto iteration = [&](const hzd::IterationInfo& it) {
+      if (it.iteration % 10 == 0) {
+        char buf[256];
+        std::snprintf(buf, sizeof(buf), "%s  iter %d  obj %.4e  inf_pr %.1e", current.c_str(), it.iteration,
+                      it.objective, it.inf_pr);
+        printBar(done_count, total_count, buf);
+      }
+      return true;
+    };
+    const hzd::LibraryResult r = hzd::buildLibrary(biped, config, speeds, progress, iteration);
+    if (r.success()) saveGaitLibrary(r.library, o->out);
+
+    if (o->json) {
+      nlohmann::json j;
+      j["status"] = r.success() ? "solved" : "failed";
+      j["failed"] = r.failed;
+      nlohmann::json gaits = nlohmann::json::array();
+      for (const auto& e : r.entries) {
+        gaits.push_back({{"vx", e.vx},
+                         {"status", e.solution.status},
+                         {"iterations", e.solution.iterations},
+                         {"seconds", e.solution.seconds},
+                         {"eval_seconds", e.solution.eval_seconds},
+                         {"constraint_violation", e.solution.constraint_violation},
+                         {"cost", e.solution.cost},
+                         {"warm_started", e.warm_started},
+                         {"retried_cold", e.retried_cold}});
+      }
+      j["gaits"] = gaits;
+      j["out"] = r.success() ? nlohmann::json(o->out) : nlohmann::json(nullptr);
+      std::cout << j.dump(2) << "\n";
+    }
+    if (!r.success()) {
+      std::cerr << "hzdhlip: failed: " << r.failed.size() << " of " << speeds.size() << " speeds did not solve:";
+      for (double v : r.failed) std::cerr << " " << v;
+      std::cerr << " m/s; " << o->out << " was not written\n";
+      return kExitFailure;
+    }
+    std::cerr << "hzdhlip library: wrote " << r.library.gaits.size() << " gaits to " << o->out << "\n";
+    return kExitOk;
+  };
+}
+
+RegisterCommand reg{"library", "Optimise a gait library over a speed range (warm-started)", setupLibrary};
+
+}  // namespace
+}  // namespace hzdhlip::app

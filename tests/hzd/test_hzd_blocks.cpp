@@ -1,0 +1,182 @@
+// The gait NLP's pieces: every constraint and cost block's AD Jacobian against central
+// finite differences, the variable layout, the initial guess, the config reader and the
+// speed range of the library.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <set>
+
+#include "hzdhlip/hzd/config.hpp"
+#include "hzdhlip/hzd/initial_guess.hpp"
+#include "hzdhlip/hzd/library.hpp"
+#include "hzdhlip/hzd/problem.hpp"
+#include "hzdhlip/hzd/robot.hpp"
+#include "hzdhlip/util/error.hpp"
+
+namespace hzdhlip::hzd {
+namespace {
+
+const Biped& adam() {
+  static const Biped b = loadBiped(defaultRobotConfigPath());
+  return b;
+}
+
+HzdConfig smallConfig() {
+  HzdConfig c;
+  c.intervals = 2;
+  c.bezier_degree = 3;
+  return c;
+}
+
+TEST(HzdBiped, AdamHasFourteenOutputsForFourteenActuators) {
+  const Biped& b = adam();
+  EXPECT_EQ(b.outputs(), 14);
+  EXPECT_EQ(b.nu(), 14);
+  ASSERT_EQ(b.output_names.size(), 14u);
+  EXPECT_EQ(b.output_names[7], "right_hip_yaw");
+  const std::set<std::string> arms(b.output_names.begin() + 8, b.output_names.end());
+  EXPECT_EQ(arms, (std::set<std::string>{"left_shoulder_yaw", "left_shoulder_pitch", "left_elbow_pitch",
+                                         "right_shoulder_yaw", "right_shoulder_pitch", "right_elbow_pitch"}));
+}
+
+TEST(HzdLayout, IndicesTileTheVectorWithoutGaps) {
+  const VariableLayout L(20, 14, 14, 3, 4, 0.25);
+  EXPECT_EQ(L.nodes(), 7);
+  EXPECT_EQ(L.qd(0), 20);
+  EXPECT_EQ(L.lambda(0) + 3, L.q(1));
+  EXPECT_EQ(L.alpha(0), L.q(L.nodes()));
+  EXPECT_EQ(L.qdPlus(), L.alpha(13) + 5);
+  EXPECT_EQ(L.size(), L.impulse() + 3);
+  EXPECT_DOUBLE_EQ(L.time(L.last()), 0.25);
+  EXPECT_DOUBLE_EQ(L.h(), 0.25 / 3);
+}
+
+// Every block: AD Jacobian = central differences at a perturbed initial guess.
+TEST(HzdDerivatives, EveryBlockMatchesFiniteDifferences) {
+  const GaitProblem p(adam(), smallConfig(), 0.2);
+  Eigen::VectorXd x = kinematicGuess(p);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
+
+  std::vector<const Block*> blocks;
+  for (const auto& b : p.constraints()) blocks.push_back(b.get());
+  for (const auto& b : p.costs()) blocks.push_back(b.get());
+  std::set<std::string> kinds;
+  for (const Block* b : blocks) {
+    const Eigen::VectorXd xb = b->gather(x);
+    Eigen::VectorXd g, g0, gp, gm;
+    Eigen::MatrixXd J;
+    b->jacobian(xb, g, J);
+    b->value(xb, g0);
+    ASSERT_EQ(J.rows(), b->rows()) << b->name();
+    ASSERT_EQ(J.cols(), static_cast<int>(xb.size())) << b->name();
+    EXPECT_LE((g - g0).cwiseAbs().maxCoeff(), 1e-12) << b->name() << ": AD value differs from the double value";
+    Eigen::MatrixXd Jfd(J.rows(), J.cols());
+    for (int c = 0; c < xb.size(); ++c) {
+      const double h = 1e-6 * std::max(1.0, std::abs(xb[c]));
+      Eigen::VectorXd xp = xb, xm = xb;
+      xp[c] += h;
+      xm[c] -= h;
+      b->value(xp, gp);
+      b->value(xm, gm);
+      Jfd.col(c) = (gp - gm) / (2 * h);
+    }
+    const double scale = std::max(1.0, Jfd.cwiseAbs().maxCoeff());
+    EXPECT_LE((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * scale) << b->name();
+    kinds.insert(b->name().substr(0, b->name().find('[')));
+  }
+  // All constraint kinds were covered.
+  for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "friction", "swing_foot",
+                        "com_tracking", "collocation", "impact", "impulse_friction", "relabel", "touchdown",
+                        "hlip_pre_impact", "cost"}) {
+    EXPECT_TRUE(kinds.count(k)) << "no block of kind " << k;
+  }
+}
+
+// The kinematic guess puts the stance foot at the origin, the COM on the H-LIP flow and
+// the swing foot at its start and end points.
+TEST(HzdInitialGuess, KinematicGuessFollowsTheReferences) {
+  HzdConfig c;  // 10 intervals: the defects of a smooth path shrink with h
+  const GaitProblem p(adam(), c, 0.3);
+  const Eigen::VectorXd x = kinematicGuess(p);
+  const auto& L = p.layout();
+  const Biped& b = adam();
+  dyn::Data<double> d(b.model);
+  for (int k : {0, L.last()}) {
+    dyn::forwardKinematics(b.model, d, Eigen::VectorXd(x.segment(L.q(k), b.n())));
+    EXPECT_LE(dyn::framePosition(d, b.stance_foot).norm(), 1e-9);
+    EXPECT_LE((dyn::comPosition(b.model, d) - p.comReference(L.time(k))).norm(), 1e-9);
+    const Eigen::Vector3d sw = k == 0 ? p.swingStart() : p.swingEnd();
+    EXPECT_LE((dyn::framePosition(d, b.swing_foot) - sw).norm(), 1e-9);
+  }
+  // Every collocation defect is small (velocities are differences of a smooth path).
+  const Eigen::VectorXd g = p.constraintValues(x);
+  for (size_t i = 0; i < p.constraints().size(); ++i) {
+    const auto& c = p.constraints()[i];
+    if (c->name().rfind("collocation", 0) != 0) continue;
+    EXPECT_LE(g.segment(p.rowOffset(i), c->rows()).cwiseAbs().maxCoeff(), 0.05) << c->name();
+  }
+}
+
+TEST(HzdProblem, RejectsAStepBeyondTheLimit) {
+  EXPECT_THROW(GaitProblem(adam(), smallConfig(), 5.0), InputError);
+  EXPECT_THROW(GaitProblem(adam(), smallConfig(), std::nan("")), InputError);
+}
+
+TEST(HzdConfig, DefaultFileLoadsAndBadKeysAreNamed) {
+  const HzdConfig c = loadHzdConfig(defaultHzdConfigPath());
+  EXPECT_EQ(c.intervals, 10);
+  EXPECT_EQ(c.bezier_degree, 5);
+  EXPECT_DOUBLE_EQ(c.torque_limit, 33.5);
+  const std::string f = ::testing::TempDir() + "hzd_bad_config.yaml";
+  {
+    std::ofstream(f) << "intervals: 10\nfoo: 1\n";
+  }
+  try {
+    loadHzdConfig(f);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'foo'"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream(f) << "intervals: 1\n";
+  }
+  try {
+    loadHzdConfig(f);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("intervals"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream(f) << "z0: [1, 2]\n";
+  }
+  EXPECT_THROW(loadHzdConfig(f), InputError);
+  EXPECT_THROW(loadHzdConfig("/nonexistent/hzd.yaml"), InputError);
+}
+
+TEST(HzdLibrary, SpeedRangeAndOrder) {
+  const auto v = parseSpeedRange("-0.3:0.1:0.5");
+  ASSERT_EQ(v.size(), 9u);
+  EXPECT_DOUBLE_EQ(v.front(), -0.3);
+  EXPECT_DOUBLE_EQ(v[3], 0.0);
+  EXPECT_DOUBLE_EQ(v.back(), 0.5);
+  EXPECT_EQ(parseSpeedRange("0.2").size(), 1u);
+  EXPECT_THROW(parseSpeedRange("0:0:1"), InputError);
+  EXPECT_THROW(parseSpeedRange("1:0.1:0"), InputError);
+  EXPECT_THROW(parseSpeedRange("a:b"), InputError);
+  const auto order = solveOrder(v);
+  ASSERT_EQ(order.size(), 9u);
+  EXPECT_EQ(order[0].index, 3);  // 0.0 first, cold
+  EXPECT_EQ(order[0].neighbour, -1);
+  EXPECT_EQ(order[1].index, 4);  // then 0.1 from 0.0, ...
+  EXPECT_EQ(order[1].neighbour, 3);
+  EXPECT_EQ(order[5].index, 8);
+  EXPECT_EQ(order[6].index, 2);  // then -0.1 from 0.0
+  EXPECT_EQ(order[6].neighbour, 3);
+  EXPECT_EQ(order[8].index, 0);
+}
+
+}  // namespace
+}  // namespace hzdhlip::hzd

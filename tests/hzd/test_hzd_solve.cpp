@@ -1,0 +1,304 @@
+// A coarse gait (4 Hermite-Simpson intervals, degree-4 Béziers) solved once by IPOPT, then
+// checked by means independent of the optimiser: the violation recomputed, the pre-impact
+// COM against the closed-form H-LIP orbits, an RK4 integration of the full-order
+// constrained dynamics with the gait's torques, the impact map and relabelling written out
+// here again, and the physical bounds at the nodes. Plus the command-line failure paths.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "hzdhlip/dynamics/algorithms.hpp"
+#include "hzdhlip/gait/bezier.hpp"
+#include "hzdhlip/gait/gait.hpp"
+#include "hzdhlip/hzd/problem.hpp"
+#include "hzdhlip/hzd/robot.hpp"
+#include "hzdhlip/hzd/solver.hpp"
+#include "hzdhlip/model/mujoco_model.hpp"
+
+namespace hzdhlip::hzd {
+namespace {
+
+constexpr double kVx = 0.2;
+
+HzdConfig coarseConfig() {
+  HzdConfig c;  // the defaults of config.hpp (= data/hzd/default.yaml) except:
+  c.intervals = 4;
+  c.bezier_degree = 4;
+  c.lbfgs_memory = 6;
+  c.max_iterations = 1500;
+  c.print_progress = false;
+  return c;
+}
+
+struct Solved {
+  Biped biped = loadBiped(defaultRobotConfigPath());
+  HzdConfig config = coarseConfig();
+  std::unique_ptr<GaitProblem> problem;
+  GaitSolution solution;
+  Gait gait;
+};
+
+const Solved& solved() {
+  static const Solved* s = [] {
+    auto* r = new Solved;
+    r->problem = std::make_unique<GaitProblem>(r->biped, r->config, kVx);
+    r->solution = solveGait(*r->problem);
+    r->gait = toGait(*r->problem, r->solution);
+    std::fprintf(stderr, "[coarse gait] %s (IPOPT %s): %d iterations, %.1f s (evaluations %.1f s), violation %.2e, cost %.4f\n",
+                 r->solution.status.c_str(), r->solution.ipopt_status.c_str(), r->solution.iterations,
+                 r->solution.seconds, r->solution.eval_seconds, r->solution.constraint_violation, r->solution.cost);
+    return r;
+  }();
+  return *s;
+}
+
+// (a) Converged, and the violation recomputed here is at most 1e-6.
+TEST(HzdSolve, CoarseGaitSolvesWithSmallViolation) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success) << s.solution.status << " / " << s.solution.ipopt_status << ", violation "
+                                  << s.solution.constraint_violation << " at " << s.solution.violation_where;
+  const auto v = s.problem->maxViolation(s.solution.x);
+  EXPECT_LE(v.value, 1e-6) << v.where;
+  // Independent recomputation from the raw rows and bounds.
+  const Eigen::VectorXd g = s.problem->constraintValues(s.solution.x);
+  const double rows = std::max((s.problem->rowLower() - g).maxCoeff(), (g - s.problem->rowUpper()).maxCoeff());
+  EXPECT_LE(rows, 1e-6);
+}
+
+// (b) Pre-impact COM relative to the stance foot = closed-form P1 (x) and P2 (y) states:
+//   λ = sqrt(g / z0), P1: p = v T / 2, v = λ coth(λT/2) p;  P2 (T_D = 0, vy = 0): p = −W/2,
+//   v = λ tanh(λT/2) p.
+TEST(HzdSolve, PreImpactComIsTheHlipOrbitState) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success);
+  const Biped& b = s.biped;
+  const double T = s.config.period, W = s.config.step_width;
+  const double lam = std::sqrt(9.81 / s.config.z0);
+  const double px = kVx * T / 2, vx = lam / std::tanh(lam * T / 2) * px;
+  const double py = -W / 2, vy = lam * std::tanh(lam * T / 2) * py;
+  dyn::Data<double> d(b.model);
+  dyn::forwardKinematics(b.model, d, s.gait.q_minus);
+  dyn::forwardVelocity(b.model, d, s.gait.qd_minus);
+  const Eigen::Vector3d c = dyn::comPosition(b.model, d) - dyn::framePosition(d, b.stance_foot);
+  const Eigen::Vector3d cd = dyn::comVelocity(b.model, d) - dyn::frameVelocity(d, b.stance_foot);
+  EXPECT_NEAR(c.x(), px, 1e-6);
+  EXPECT_NEAR(cd.x(), vx, 1e-6);
+  EXPECT_NEAR(c.y(), py, 1e-6);
+  EXPECT_NEAR(cd.y(), vy, 1e-6);
+  EXPECT_NEAR(c.z(), s.config.z0, s.config.com_height_tolerance + 1e-6);
+  // The gait file's COM trajectory ends there too.
+  EXPECT_NEAR(s.gait.com(s.gait.com.rows() - 1, 0), px, 1e-6);
+}
+
+// Constrained forward dynamics written out independently of the optimiser:
+//   [D  −Jᵀ] [q̈]   [B u − H]
+//   [J   0 ] [λ] = [−J̇ q̇  ]     (stance foot held at the acceleration level)
+Eigen::VectorXd forwardDynamics(const Biped& b, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd& u) {
+  const int n = b.n();
+  dyn::Data<double> d(b.model);
+  Eigen::MatrixXd D, J, Jr;
+  dyn::massMatrix(b.model, d, q, D);
+  Eigen::VectorXd H(n);
+  dyn::inverseDynamics(b.model, d, q, qd, Eigen::VectorXd::Zero(n), H);
+  dyn::forwardAcceleration(b.model, d, qd, Eigen::VectorXd::Zero(n), false);
+  const Eigen::Vector3d Jdqd = dyn::frameAcceleration(d, b.stance_foot);
+  dyn::frameJacobian(b.model, d, b.stance_foot, J, Jr);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  K << D, -J.transpose(), J, Eigen::MatrixXd::Zero(3, 3);
+  Eigen::VectorXd rhs(n + 3);
+  rhs << b.model.actuation * u - H, -Jdqd;
+  return K.fullPivLu().solve(rhs).head(n);
+}
+
+// Torque at time t: the quadratic through the interval's three nodes (Hermite-Simpson's
+// control interpolation).
+Eigen::VectorXd torqueAt(const Gait& g, double t) {
+  const int K = static_cast<int>(g.time.size());
+  const int intervals = (K - 1) / 2;
+  const double h = g.period / intervals;
+  const int i = std::clamp(static_cast<int>(t / h), 0, intervals - 1);
+  const double s = (t - i * h) / h;  // in [0, 1]
+  const Eigen::VectorXd a = g.torque.row(2 * i), m = g.torque.row(2 * i + 1), e = g.torque.row(2 * i + 2);
+  return a * (2 * (s - 0.5) * (s - 1)) + m * (-4 * s * (s - 1)) + e * (2 * s * (s - 0.5));
+}
+
+// RK4 from node 0 with the gait's torques; returns the final (q, q̇).
+std::pair<Eigen::VectorXd, Eigen::VectorXd> integrate(const Biped& b, const Gait& g, int steps, double torque_factor) {
+  Eigen::VectorXd q = g.q.row(0).transpose(), qd = g.qd.row(0).transpose();
+  const double dt = g.period / steps;
+  for (int s = 0; s < steps; ++s) {
+    const double t = s * dt;
+    auto f = [&](double tt, const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+      return forwardDynamics(b, qq, vv, torque_factor * torqueAt(g, tt));
+    };
+    const Eigen::VectorXd k1v = f(t, q, qd), k1q = qd;
+    const Eigen::VectorXd k2v = f(t + dt / 2, q + dt / 2 * k1q, qd + dt / 2 * k1v), k2q = qd + dt / 2 * k1v;
+    const Eigen::VectorXd k3v = f(t + dt / 2, q + dt / 2 * k2q, qd + dt / 2 * k2v), k3q = qd + dt / 2 * k2v;
+    const Eigen::VectorXd k4v = f(t + dt, q + dt * k3q, qd + dt * k3v), k4q = qd + dt * k3v;
+    q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  return {q, qd};
+}
+
+// (c) RK4 (400 steps) from the initial state with the gait's torques, contact held,
+// reproduces the pre-impact state within the collocation error of 4 intervals (h =
+// 62.5 ms) amplified by the open-loop instability: |Δq| <= 1e-2 (m, rad), |Δq̇| <= 0.2
+// (m/s, rad/s) (measured: 5.5e-3 and 0.11). Without torques it ends far off.
+TEST(HzdSolve, ForwardIntegrationReproducesThePreImpactState) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success);
+  const auto [q, qd] = integrate(s.biped, s.gait, 400, 1.0);
+  const double eq = (q - s.gait.q_minus).cwiseAbs().maxCoeff();
+  const double ev = (qd - s.gait.qd_minus).cwiseAbs().maxCoeff();
+  std::fprintf(stderr, "[coarse gait] RK4 vs pre-impact state: |dq| %.2e, |dqd| %.2e\n", eq, ev);
+  EXPECT_LE(eq, 1e-2);
+  EXPECT_LE(ev, 0.2);
+  const auto [q0, qd0] = integrate(s.biped, s.gait, 100, 0.0);
+  EXPECT_GT((q0 - s.gait.q_minus).cwiseAbs().maxCoeff(), 10 * eq) << "the check cannot tell torques from none";
+}
+
+// (d) Impact map (rigid, plastic: D (q̇⁺ − q̇⁻) = J_swᵀ Λ, J_sw q̇⁺ = 0) then relabelling
+// (mirror, new stance foot to the origin) takes the pre-impact state onto node 0.
+TEST(HzdSolve, ImpactAndRelabellingCloseTheOrbit) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success);
+  const Biped& b = s.biped;
+  const int n = b.n();
+  dyn::Data<double> d(b.model);
+  Eigen::MatrixXd D, J, Jr;
+  dyn::massMatrix(b.model, d, s.gait.q_minus, D);
+  dyn::frameJacobian(b.model, d, b.swing_foot, J, Jr);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  K << D, -J.transpose(), J, Eigen::MatrixXd::Zero(3, 3);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 3);
+  rhs.head(n) = D * s.gait.qd_minus;
+  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+  const Eigen::VectorXd qd_plus = sol.head(n);
+  EXPECT_GE(sol[n + 2], 0.0) << "the ground pulls at impact";
+  // Swing foot on the ground, moving down, at touchdown.
+  dyn::forwardKinematics(b.model, d, s.gait.q_minus);
+  dyn::forwardVelocity(b.model, d, s.gait.qd_minus);
+  EXPECT_NEAR(dyn::framePosition(d, b.swing_foot).z(), 0.0, 1e-6);
+  EXPECT_LT(dyn::frameVelocity(d, b.swing_foot).z(), 0.0);
+  // Relabel.
+  const Eigen::MatrixXd P = mirrorMatrix(b.model, b.config);
+  Eigen::VectorXd q0 = P * s.gait.q_minus;
+  dyn::forwardKinematics(b.model, d, q0);
+  q0.segment(b.base, 3) -= dyn::framePosition(d, b.stance_foot);
+  const Eigen::VectorXd qd0 = P * qd_plus;
+  EXPECT_LE((q0 - s.gait.q.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LE((qd0 - s.gait.qd.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-5);
+  // Step length and width as requested.
+  dyn::forwardKinematics(b.model, d, s.gait.q_minus);
+  const Eigen::Vector3d step = dyn::framePosition(d, b.swing_foot) - dyn::framePosition(d, b.stance_foot);
+  EXPECT_NEAR(step.x(), kVx * s.config.period, 1e-6);
+  EXPECT_NEAR(step.y(), -s.config.step_width, 1e-6);
+}
+
+// (e) Torque bounds, friction pyramid, unilateral contact and joint limits at the nodes.
+TEST(HzdSolve, PhysicalBoundsHoldAtTheNodes) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success);
+  const Biped& b = s.biped;
+  const auto& L = s.problem->layout();
+  auto mj = loadMujocoModel(b.model_file);
+  EXPECT_LE(s.gait.torque.cwiseAbs().maxCoeff(), 33.5 + 1e-9);
+  const double mu = s.config.friction;
+  for (int k = 0; k < L.nodes(); ++k) {
+    const Eigen::Vector3d f = s.solution.x.segment(L.lambda(k), 3);
+    EXPECT_GE(f.z(), -1e-9) << "node " << k;
+    EXPECT_LE(std::abs(f.x()), mu * f.z() + 1e-6) << "node " << k;
+    EXPECT_LE(std::abs(f.y()), mu * f.z() + 1e-6) << "node " << k;
+    // λ is the force that the dynamics need: it supports roughly the weight.
+    EXPECT_GT(f.z(), 0.3 * b.model.total_mass * 9.81) << "node " << k;
+  }
+  for (const auto& jm : b.model.joints) {
+    if (jm.free || !mj->jnt_limited[jm.mj_joint]) continue;
+    for (int k = 0; k < L.nodes(); ++k) {
+      EXPECT_GE(s.gait.q(k, jm.q_index), mj->jnt_range[2 * jm.mj_joint] - 1e-8);
+      EXPECT_LE(s.gait.q(k, jm.q_index), mj->jnt_range[2 * jm.mj_joint + 1] + 1e-8);
+    }
+  }
+}
+
+// The Bézier outputs reproduce the actual outputs at the nodes, and the gait file round-trips.
+TEST(HzdSolve, OutputsMatchAndTheGaitFileRoundTrips) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success);
+  const Biped& b = s.biped;
+  dyn::Data<double> d(b.model);
+  double worst = 0;
+  for (int k = 0; k < s.gait.time.size(); ++k) {
+    const Eigen::VectorXd q = s.gait.q.row(k), qd = s.gait.qd.row(k);
+    dyn::forwardKinematics(b.model, d, q);
+    dyn::forwardVelocity(b.model, d, qd);
+    dyn::VecX<double> y, yd;
+    actualOutputs(b, d, q, qd, y, yd);
+    for (int o = 0; o < b.outputs(); ++o) {
+      worst = std::max(worst, std::abs(y[o] - bezier(s.gait.outputs[o].coeffs, s.gait.time[k] / s.gait.period)));
+    }
+  }
+  EXPECT_LE(worst, 2e-3) << "output tracking error at the nodes";
+  const std::string f = ::testing::TempDir() + "hzd_coarse_gait.yaml";
+  saveGait(s.gait, f);
+  const Gait back = loadGait(f);
+  EXPECT_EQ(back.outputs.size(), 14u);
+  EXPECT_EQ(back.q, s.gait.q);
+  std::filesystem::remove(f);
+}
+
+// ---- Command line: failures write nothing.
+
+int runCli(const std::string& args, std::string* out = nullptr) {
+  const std::string cmd = std::string("'") + HZDHLIP_CLI + "' " + args + " 2>/dev/null";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  char buf[4096];
+  size_t n;
+  std::string o;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) o.append(buf, n);
+  const int status = ::pclose(pipe);
+  if (out) *out = o;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(HzdCli, BadInputExitsTwoAndWritesNothing) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "hzd_cli_gait.yaml";
+  std::filesystem::remove(out);
+  EXPECT_EQ(runCli("gait --vx 5 --out '" + out + "'"), 2);  // step beyond max_step_length
+  const std::string bad = dir + "hzd_cli_bad.yaml";
+  std::ofstream(bad) << "intervals: -3\n";
+  EXPECT_EQ(runCli("gait --vx 0.1 --config '" + bad + "' --out '" + out + "'"), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(runCli("library --vx 0:0:1 --out '" + out + "'"), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(HzdCli, SolverFailureExitsOneAndLeavesAnExistingFile) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "hzd_cli_existing.yaml";
+  std::ofstream(out) << "old content\n";
+  const std::string cfg = dir + "hzd_cli_short.yaml";
+  std::ofstream(cfg) << "intervals: 2\nbezier_degree: 3\nmax_iterations: 3\nprint_progress: false\n";
+  std::string json;
+  EXPECT_EQ(runCli("gait --vx 0.1 --config '" + cfg + "' --out '" + out + "' --json", &json), 1);
+  const auto j = nlohmann::json::parse(json);  // stdout holds only the JSON
+  EXPECT_EQ(j.at("status"), "max_iterations");
+  EXPECT_EQ(j.at("iterations"), 3);
+  for (const char* k : {"seconds", "constraint_violation", "cost", "eval_seconds"}) EXPECT_TRUE(j.contains(k)) << k;
+  std::ifstream in(out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "old content");
+}
+
+}  // namespace
+}  // namespace hzdhlip::hzd
