@@ -68,6 +68,7 @@ void HzdConfig::validate(const std::string& where) const {
   requirePositive(where, "acceptable_tolerance", acceptable_tolerance);
   requirePositive(where, "constraint_tolerance", constraint_tolerance);
   requirePositive(where, "max_violation", max_violation);
+  requirePositive(where, "warm_mu_init", warm_mu_init);
   if (lbfgs_memory < 1) {
     throw InputError(where + ": key 'lbfgs_memory': expected an integer >= 1, got " +
                      std::to_string(lbfgs_memory));
@@ -126,6 +127,7 @@ HzdConfig loadHzdConfig(const std::filesystem::path& file) {
   dbl("constraint_tolerance", c.constraint_tolerance);
   dbl("max_violation", c.max_violation);
   integer("lbfgs_memory", c.lbfgs_memory);
+  dbl("warm_mu_init", c.warm_mu_init);
   integer("print_level", c.print_level);
   readers["print_progress"] = [&c](const YAML::Node& n) { c.print_progress = n.as<bool>(); };
   readers["linear_solver"] = [&c](const YAML::Node& n) { c.linear_solver = n.as<std::string>(); };

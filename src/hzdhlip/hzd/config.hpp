@@ -49,6 +49,7 @@ struct HzdConfig {
   double acceptable_tolerance = 1e-3;   // IPOPT acceptable_tol
   double constraint_tolerance = 1e-8;   // IPOPT constr_viol_tol (unscaled, absolute)
   double max_violation = 1e-6;          // a solve counts as solved only below this violation
+  double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour or --init)
   int lbfgs_memory = 20;                // limited_memory_max_history
   int print_level = 0;                  // IPOPT's own print level (0: ours only), to stderr
   bool print_progress = true;           // one line per iteration on stderr

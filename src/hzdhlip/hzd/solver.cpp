@@ -99,6 +99,17 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   opt.SetNumericValue("acceptable_constr_viol_tol", c.constraint_tolerance);
   opt.SetIntegerValue("max_iter", c.max_iterations);
   opt.SetStringValue("mu_strategy", "adaptive");
+  // Exact bounds: no relaxation, so the point IPOPT returns satisfies them as given.
+  opt.SetNumericValue("bound_relax_factor", 0.0);
+  if (o.warm_start || o.init_gait) {
+    // A primal warm start near the solution: a small barrier parameter and a small push
+    // off the bounds keep IPOPT from walking away from it first.
+    opt.SetNumericValue("mu_init", c.warm_mu_init);
+    opt.SetNumericValue("bound_push", 1e-6);
+    opt.SetNumericValue("bound_frac", 1e-6);
+    opt.SetNumericValue("slack_bound_push", 1e-6);
+    opt.SetNumericValue("slack_bound_frac", 1e-6);
+  }
   for (const auto& [k, v] : c.ipopt) {
     // Numbers, integers or strings, as IPOPT registered them.
     bool ok = false;
