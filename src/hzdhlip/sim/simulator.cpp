@@ -296,6 +296,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
 
     // Physics.
     for (int k = 0; k < n_sub; ++k) mj_step(m, d);
+    if (opt.on_tick) opt.on_tick(m, d);
     if (checkFall()) {
       res.fell = true;
       break;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,9 @@ struct SimResult {
 struct SimOptions {
   std::filesystem::path log;  // CSV per control tick; empty: none
   bool progress = false;      // progress lines on stderr
+  // Called after the physics of every control tick (e.g. to record video frames); the
+  // model is the simulated one (with terrain and mismatch).
+  std::function<void(const mjModel*, mjData*)> on_tick;
 };
 
 SimResult simulate(const SimSetup& setup, const Scenario& scenario, const SimOptions& options = {});
