@@ -19,6 +19,7 @@
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzdhlip/hzd/solver.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/util/files.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
@@ -298,6 +299,37 @@ TEST(HzdCli, SolverFailureExitsOneAndLeavesAnExistingFile) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "old content");
+}
+
+}  // namespace
+}  // namespace hzdhlip::hzd
+
+namespace hzdhlip::hzd {
+namespace {
+
+// The bundled library (data/gaits/adam_library.yaml, built by `hzdhlip library`): it covers
+// -0.3 .. 0.5 m/s in steps of 0.1, and every gait's pre-impact COM is its H-LIP state.
+TEST(HzdBundledLibrary, CoversTheSpeedsAndMatchesTheHlipStates) {
+  const auto file = dataDir() / "gaits" / "adam_library.yaml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not built yet";
+  const GaitLibrary lib = loadGaitLibrary(file);
+  const Biped b = loadBiped(defaultRobotConfigPath());
+  ASSERT_GE(lib.gaits.size(), 9u);
+  EXPECT_LE(lib.gaits.front().vx, -0.3 + 1e-9);
+  EXPECT_GE(lib.gaits.back().vx, 0.5 - 1e-9);
+  dyn::Data<double> d(b.model);
+  for (const Gait& g : lib.gaits) {
+    const double lam = std::sqrt(9.81 / g.z0), T = g.period;
+    dyn::forwardKinematics(b.model, d, g.q_minus);
+    dyn::forwardVelocity(b.model, d, g.qd_minus);
+    const Eigen::Vector3d c = dyn::comPosition(b.model, d) - dyn::framePosition(d, b.stance_foot);
+    const Eigen::Vector3d cd = dyn::comVelocity(b.model, d) - dyn::frameVelocity(d, b.stance_foot);
+    EXPECT_NEAR(c.x(), g.vx * T / 2, 1e-6) << "vx " << g.vx;
+    EXPECT_NEAR(cd.x(), lam / std::tanh(lam * T / 2) * g.vx * T / 2, 1e-6) << "vx " << g.vx;
+    EXPECT_NEAR(c.y(), -g.step_width / 2, 1e-6) << "vx " << g.vx;
+    EXPECT_LE(g.solver.constraint_violation, 1e-6) << "vx " << g.vx;
+    EXPECT_LE(g.torque.cwiseAbs().maxCoeff(), 33.5 + 1e-9) << "vx " << g.vx;
+  }
 }
 
 }  // namespace
