@@ -48,8 +48,11 @@ TEST(SimScenario, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(errorOf("duration: 1\npushes: [{t: 1, force: [0, 1, 0], duration: 0.1, where: 1}]\n").find("pushes[0].where"),
             std::string::npos);
-  EXPECT_NE(errorOf("duration: 1\nterrain: {type: rough}\n").find("not supported yet"), std::string::npos);
-  EXPECT_NE(errorOf("duration: 1\nestimator: kalman\n").find("'estimator'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nterrain: {type: lava}\n").find("terrain.type"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nterrain: {type: rough, max_height: -1}\n").find("terrain.max_height"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nestimator: oracle\n").find("'estimator'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nmismatch: {mass_scale: 0}\n").find("mismatch.mass_scale"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\nsensors: {imu_rate: -5}\n").find("sensors.imu_rate"), std::string::npos);
   EXPECT_NE(errorOf("duration: 1\nseed: 1.5\n").find("'seed'"), std::string::npos);
   EXPECT_NE(errorOf("command: [[0, 0, 0, 0]]\n").find("duration"), std::string::npos);
 }

@@ -35,12 +35,23 @@ TEST(Terrain, RoughPileIsReproducibleAndBounded) {
   double top = 0;
   for (const auto& box : a) {
     top = std::max(top, box.pos.z() + box.half.z());
-    EXPECT_GE(box.pos.x(), 0.5);
-    EXPECT_LE(box.pos.x(), 4.5);
+    EXPECT_GE(box.pos.x(), 1.0);
+    EXPECT_LE(box.pos.x(), 5.0);
   }
   EXPECT_LE(top, 0.11 + 1e-12);
-  EXPECT_GT(top, 0.08) << "the pile should come close to its maximum height";
+  EXPECT_GT(top, 0.06) << "the pile should be several mats high";
   EXPECT_GT(a.size(), 20u);
+  // A pile of mats, not of blocks: the height changes by one mat thickness (<= 0.04 m) at an
+  // edge. Checked on a 5 mm grid; mats placed on a level are checked at 5 x 5 points of their
+  // footprint only, so allow a few grid pairs where two edges nearly coincide.
+  int pairs = 0, cliffs = 0;
+  for (double x = 1.0; x < 5.0; x += 0.005) {
+    for (double y = -0.8; y < 0.8; y += 0.05) {
+      ++pairs;
+      if (std::abs(terrainHeight(a, x + 0.005, y) - terrainHeight(a, x, y)) > 0.04 + 1e-9) ++cliffs;
+    }
+  }
+  EXPECT_LT(cliffs, pairs / 200) << cliffs << " of " << pairs;
 }
 
 TEST(Terrain, MujocoSceneMatchesTheHeightModel) {

@@ -16,7 +16,8 @@ SensorSpec parseSensorSpec(const YAML::Node& node, const std::string& where) {
       {"imu_rate", &s.imu_rate}, {"accel_noise_density", &s.accel_noise_density},
       {"gyro_noise_density", &s.gyro_noise_density}, {"orientation_noise", &s.orientation_noise},
       {"imu_latency", &s.imu_latency}, {"mocap_rate", &s.mocap_rate}, {"mocap_noise", &s.mocap_noise},
-      {"mocap_latency", &s.mocap_latency}, {"encoder_noise", &s.encoder_noise}};
+      {"mocap_latency", &s.mocap_latency}, {"encoder_noise", &s.encoder_noise},
+      {"joint_velocity_cutoff", &s.joint_velocity_cutoff}};
   for (const auto& kv : node) {
     const auto key = kv.first.as<std::string>();
     try {
@@ -42,7 +43,9 @@ SensorSpec parseSensorSpec(const YAML::Node& node, const std::string& where) {
       throw InputError(w + "." + key + ": " + e.what());
     }
   }
-  if (s.imu_rate < 50 || s.mocap_rate <= 0) throw InputError(w + ": imu_rate must be >= 50 Hz and mocap_rate > 0");
+  if (s.imu_rate < 50) throw InputError(w + ".imu_rate: expected at least 50 Hz");
+  if (s.mocap_rate <= 0) throw InputError(w + ".mocap_rate: expected a positive rate");
+  if (s.joint_velocity_cutoff <= 0) throw InputError(w + ".joint_velocity_cutoff: expected a positive frequency");
   return s;
 }
 

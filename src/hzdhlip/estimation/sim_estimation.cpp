@@ -9,7 +9,7 @@ namespace hzdhlip::est {
 
 SimulatedEstimation::SimulatedEstimation(const dyn::Model& model, const mjModel* m, int torso_body,
                                          const SensorSpec& spec, unsigned seed)
-    : model_(model), torso_(torso_body), sensors_(spec, model.n, seed), estimator_(model, noiseFor(spec)),
+    : model_(model), torso_(torso_body), sensors_(spec, model.n, seed), estimator_(model, noiseFor(spec), spec.joint_velocity_cutoff),
       q_true_(model.n), qd_true_(model.n) {
   (void)m;
   for (const auto& jm : model.joints) {

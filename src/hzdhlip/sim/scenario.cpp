@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hzdhlip/estimation/sensor_config.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
 
@@ -82,7 +83,7 @@ Scenario parseScenario(const std::string& text, const std::string& name) {
   s.name = name;
   if (root.IsNull()) throw InputError(name + ": empty scenario (expected at least 'duration')");
   if (!root.IsMap()) throw InputError(name + ": expected a mapping at the top level");
-  bool have_duration = false;
+  bool have_duration = false, terrain_seed_given = false;
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     const YAML::Node v = kv.second;
@@ -132,25 +133,18 @@ Scenario parseScenario(const std::string& text, const std::string& name) {
         s.pushes.push_back(p);
       }
     } else if (k == "terrain") {
-      if (!v.IsMap()) r.fail(k, "expected {type: flat}");
-      for (const auto& e : v) {
-        const std::string tk = e.first.as<std::string>();
-        if (tk != "type") throw InputError(name + ": unknown key 'terrain." + tk + "'");
-      }
-      if (!v["type"]) r.fail(k, "expected {type: flat}");
-      s.terrain = r.string(v["type"], "terrain.type");
-      if (s.terrain != "flat") {
-        // Hook: rough, slope and steps terrains come with the robustness issue.
-        r.fail("terrain.type", "'" + s.terrain +
-                                   "' is not supported yet (only 'flat'; rough, slope and steps terrains "
-                                   "come with the robustness issue)");
-      }
+      s.terrain_spec = parseTerrain(v, name);
+      s.terrain = terrainTypeName(s.terrain_spec.type);
+      terrain_seed_given = v.IsMap() && v["seed"];
     } else if (k == "estimator") {
       s.estimator = r.string(v, k);
-      if (s.estimator != "truth") {
-        r.fail(k, "'" + s.estimator + "' is not supported yet (only 'truth'; 'kalman' comes with the "
-                                      "robustness issue)");
+      if (s.estimator != "truth" && s.estimator != "kalman") {
+        r.fail(k, "expected 'truth' or 'kalman', got '" + s.estimator + "'");
       }
+    } else if (k == "sensors") {
+      s.sensors = est::parseSensorSpec(v, name);
+    } else if (k == "mismatch") {
+      s.mismatch = parseMismatch(v, name);
     } else if (k == "seed") {
       const double x = r.nonNegative(v, k);
       if (x != std::floor(x)) r.fail(k, "expected a non-negative integer, got " + v.Scalar());
@@ -177,6 +171,7 @@ Scenario parseScenario(const std::string& text, const std::string& name) {
     }
   }
   if (!have_duration) throw InputError(name + ": missing key 'duration'");
+  if (!terrain_seed_given) s.terrain_spec.seed = static_cast<unsigned>(s.seed);
   if (s.command.empty()) s.command.push_back({});
   return s;
 }

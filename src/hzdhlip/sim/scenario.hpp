@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "hzdhlip/control/controller.hpp"
+#include "hzdhlip/estimation/state_estimator.hpp"
+#include "hzdhlip/perturb/perturb.hpp"
+#include "hzdhlip/terrain/terrain.hpp"
 
 namespace hzdhlip::sim {
 
@@ -31,9 +34,12 @@ struct Scenario {
   double duration = 10.0;            // simulated time [s]
   std::vector<CommandRow> command;   // piecewise linear in t, held before the first / after the last row
   std::vector<Push> pushes;
-  std::string terrain = "flat";      // terrain.type; only "flat" so far
-  std::string estimator = "truth";   // only "truth" so far
-  std::uint64_t seed = 0;            // for noise and terrain generation (unused by flat/truth)
+  std::string terrain = "flat";      // terrain.type: flat, rough, slope or steps
+  TerrainSpec terrain_spec;          // the whole `terrain:` mapping
+  std::string estimator = "truth";   // "truth" (ground truth) or "kalman" (simulated sensors + ESKF)
+  est::SensorSpec sensors;           // `sensors:` (with estimator: kalman)
+  ModelMismatch mismatch;            // `mismatch:` (the simulated robot only)
+  std::uint64_t seed = 0;            // sensor noise; the rough terrain's seed defaults to it
   double control_rate = 1000.0;      // controller ticks per second [Hz]; a divisor of the physics rate
   std::string start = "standing";    // initial posture: "standing" (the robot file's, feet on the floor)
   double fall_height = 0.35;         // the robot fell when the torso origin is below this [m]

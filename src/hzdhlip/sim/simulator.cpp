@@ -6,9 +6,14 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <memory>
 
 #include "hzdhlip/control/controller.hpp"
 #include "hzdhlip/control/ik.hpp"
+#include "hzdhlip/dynamics/algorithms.hpp"
+#include "hzdhlip/estimation/sim_estimation.hpp"
+#include "hzdhlip/perturb/perturb.hpp"
+#include "hzdhlip/terrain/terrain.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
 
@@ -25,7 +30,8 @@ SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesy
                       const std::filesystem::path& library_file, const std::filesystem::path& controller_file) {
   SimSetup s;
   s.robot = loadRobotConfig(robot_file.empty() ? defaultRobotConfigPath() : robot_file);
-  s.mj = loadMujocoModel(model_file.empty() ? s.robot.model : model_file);
+  s.scene_file = model_file.empty() ? s.robot.model : model_file;
+  s.mj = loadMujocoModel(s.scene_file);
   s.model = dyn::buildModel(s.mj.get());
   s.library = loadGaitLibrary(library_file.empty() ? defaultLibraryPath() : library_file);
   s.controller = controller_file.empty() ? control::loadControllerConfig(control::defaultControllerConfigPath())
@@ -55,7 +61,16 @@ struct MovingAverage {
 }  // namespace
 
 SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& opt) {
-  const mjModel* m = setup.mj.get();
+  // The simulated robot: the scene with the scenario's terrain, and the model mismatch
+  // applied. The controller keeps the nominal model (setup.model).
+  MjModelPtr sim_model = sc.terrain_spec.type == TerrainSpec::Type::Flat
+                             ? MjModelPtr(mj_copyModel(nullptr, setup.mj.get()))
+                             : loadSceneWithTerrain(setup.scene_file, sc.terrain_spec);
+  if (sim_model->nq != setup.mj->nq || sim_model->nu != setup.mj->nu) {
+    throw InputError(sc.name + ": the terrain scene does not match the robot model");
+  }
+  if (sc.mismatch.any()) applyMismatch(sim_model.get(), setup.robot, sc.mismatch);
+  const mjModel* m = sim_model.get();
   const dyn::Model& model = setup.model;
   MjDataPtr dptr = makeData(m);
   mjData* d = dptr.get();
@@ -154,7 +169,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
   state.contact_known = true;
   Eigen::VectorXd torque(model.nu);
 
-  auto readState = [&]() {
+  auto readTrueState = [&]() {
     state.t = d->time;
     dyn::fromMujoco(model, d->qpos, d->qvel, state.q, state.qd);
     state.contact[0] = state.contact[1] = false;
@@ -182,6 +197,33 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     }
     return false;
   };
+
+  // State estimation (estimator: kalman): the controller sees the filter's estimate.
+  std::unique_ptr<est::SimulatedEstimation> estimation;
+  if (sc.estimator == "kalman") {
+    estimation = std::make_unique<est::SimulatedEstimation>(model, m, torso, sc.sensors,
+                                                            static_cast<unsigned>(sc.seed));
+    estimation->reset(m, d);
+  }
+  auto readState = [&]() {
+    readTrueState();
+    if (estimation) estimation->step(m, d, state.q, state.qd, sc.metrics_start);
+  };
+  // Metrics use the true COM velocity in the heading frame (not the estimate).
+  dyn::Data<double> truth_data(model);
+  Eigen::VectorXd q_true(model.n), qd_true(model.n);
+  auto trueComVelocity = [&]() -> Eigen::Vector2d {
+    if (!estimation) return Eigen::Vector2d(ctl.status().com_vel.x(), ctl.status().com_vel.y());
+    dyn::fromMujoco(model, d->qpos, d->qvel, q_true, qd_true);
+    dyn::forwardKinematics(model, truth_data, q_true);
+    dyn::forwardVelocity(model, truth_data, qd_true);
+    const Eigen::Vector3d v = dyn::comVelocity(model, truth_data);
+    const double c = std::cos(ctl.status().heading), s = std::sin(ctl.status().heading);
+    return Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
+  };
+  // Actuator delay (mismatch.actuator_delay).
+  ActuatorDelay delay_line(model.nu, sc.mismatch.actuator_delay, dt_ctl);
+  Eigen::VectorXd applied(model.nu);
 
   readState();
   ctl.reset(state);
@@ -225,7 +267,12 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     ctl_max = std::max(ctl_max, us);
     ++ticks;
     if (st.safe_stop) res.safe_stop = true;
-    for (int a = 0; a < m->nu; ++a) d->ctrl[a] = torque[a];
+    if (sc.mismatch.actuator_delay > 0) {
+      delay_line.step(d->time, torque, applied);
+    } else {
+      applied = torque;
+    }
+    for (int a = 0; a < m->nu; ++a) d->ctrl[a] = applied[a];
 
     // Pushes (world-frame force at the body's COM).
     Eigen::Vector3d fsum = Eigen::Vector3d::Zero();
@@ -248,8 +295,9 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     const double* R = d->xmat + 9 * torso;
     const double* w = d->qvel + base_dadr + 3;
     const double wz = R[6] * w[0] + R[7] * w[1] + R[8] * w[2];
-    avx.push(st.com_vel.x());
-    avy.push(st.com_vel.y());
+    const Eigen::Vector2d vcom = trueComVelocity();
+    avx.push(vcom.x());
+    avy.push(vcom.y());
     ayaw.push(wz);
     if (avx.full()) {
       res.distance += std::hypot(avx.mean(), avy.mean()) * dt_ctl;
@@ -315,6 +363,14 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
   res.realtime_factor = wall > 0 ? res.sim_time / wall : 0.0;
   res.control_us_mean = ticks ? ctl_sum / ticks : 0.0;
   res.control_us_max = ctl_max;
+  if (estimation) {
+    const auto e = estimation->errors();
+    res.est_position_rms = e.position_rms;
+    res.est_velocity_rms = e.velocity_rms;
+    res.est_orientation_rms = e.orientation_rms;
+    spdlog::debug("sim {}: estimate RMS errors: position {:.4f} m, velocity {:.4f} m/s, orientation {:.4f} rad",
+                  sc.name, e.position_rms, e.velocity_rms, e.orientation_rms);
+  }
   if (!opt.log.empty()) writeFileAtomic(opt.log, [&](std::ostream& os) { os << log; });
   return res;
 }

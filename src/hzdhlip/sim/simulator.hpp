@@ -20,6 +20,7 @@ namespace hzdhlip::sim {
 
 // Everything a run needs, loaded once (a run does not modify it).
 struct SimSetup {
+  std::filesystem::path scene_file;  // the MuJoCo scene (terrain is added to it per scenario)
   MjModelPtr mj;
   dyn::Model model;
   RobotConfig robot;
@@ -52,6 +53,8 @@ struct SimResult {
   std::vector<PushResult> pushes;
   double realtime_factor = 0;
   double control_us_mean = 0, control_us_max = 0;
+  // With estimator: kalman, the estimate's RMS errors from metrics_start on (else < 0).
+  double est_position_rms = -1, est_velocity_rms = -1, est_orientation_rms = -1;
 };
 
 struct SimOptions {

@@ -138,19 +138,37 @@ std::vector<TerrainBox> generateTerrain(const TerrainSpec& spec) {
       std::mt19937 rng(spec.seed);
       auto uniform = [&](const double r[2]) { return std::uniform_real_distribution<double>(r[0], r[1])(rng); };
       const double yaw_range[2] = {0.0, M_PI};
-      for (int i = 0; i < spec.mats; ++i) {
+      // Attempts: most random placements bridge two levels and are rejected.
+      const int attempts = spec.mats;
+      for (int i = 0; i < attempts; ++i) {
         const double cx = uniform(spec.region_x), cy = uniform(spec.region_y);
-        const double sx = uniform(spec.mat_size), sy = uniform(spec.mat_size);
+        double sx = uniform(spec.mat_size), sy = uniform(spec.mat_size);
         const double yaw = uniform(yaw_range), thick = uniform(spec.mat_thickness);
-        // Rest on the highest mat under the footprint (5 x 5 samples).
-        double base = 0;
+        // A mat lies flat: on bare ground, or fully on mats of one level (5 x 5 samples of
+        // its footprint all at the same height). A mat that would bridge two levels is not
+        // placed, so every edge of the pile is one mat thick, as in a pile of real mats.
+        // Shrink the mat (to 0.8 of its size, at most 5 times, not below 0.15 m) until its
+        // footprint lies on one level, as smaller mats end up on top of a real pile.
         const double c = std::cos(yaw), s = std::sin(yaw);
-        for (int a = 0; a < 5; ++a) {
-          for (int b = 0; b < 5; ++b) {
-            const double u = (a / 4.0 - 0.5) * sx, v = (b / 4.0 - 0.5) * sy;
-            base = std::max(base, terrainHeight(boxes, cx + c * u - s * v, cy + s * u + c * v));
+        double base = -1;
+        bool flat = false;
+        for (int shrink = 0; shrink <= 5 && !flat && std::min(sx, sy) >= 0.15; ++shrink) {
+          if (shrink > 0) {
+            sx *= 0.8;
+            sy *= 0.8;
+          }
+          base = -1;
+          flat = true;
+          for (int a = 0; a < 5 && flat; ++a) {
+            for (int b = 0; b < 5 && flat; ++b) {
+              const double u = (a / 4.0 - 0.5) * sx, v = (b / 4.0 - 0.5) * sy;
+              const double h = terrainHeight(boxes, cx + c * u - s * v, cy + s * u + c * v);
+              if (base < 0) base = h;
+              flat = std::abs(h - base) < 1e-9;
+            }
           }
         }
+        if (!flat) continue;
         const double top = base + thick;
         if (top > spec.max_height + 1e-12) continue;
         boxes.push_back({Eigen::Vector3d(cx, cy, top / 2), Eigen::Vector3d(sx / 2, sy / 2, top / 2), yaw, 0});

@@ -32,10 +32,10 @@ struct TerrainSpec {
   // rough
   unsigned seed = 0;
   double max_height = 0.11;                    // [m]
-  int mats = 60;
-  double mat_size[2] = {0.25, 0.6};            // side length range [m]
-  double mat_thickness[2] = {0.015, 0.04};     // [m]
-  double region_x[2] = {0.5, 4.5};             // [m]
+  int mats = 200;
+  double mat_size[2] = {0.3, 0.8};             // side length range [m]
+  double mat_thickness[2] = {0.02, 0.04};      // [m]
+  double region_x[2] = {1.0, 5.0};             // [m] (flat ground first: the robot starts at x = 0)
   double region_y[2] = {-0.8, 0.8};            // [m]
   // slope
   double angle = 0.0;                          // [rad]

@@ -1,0 +1,59 @@
+// Closed loop in MuJoCo with the robustness features: the Kalman estimator in the loop,
+// terrain crossing (blind), and model mismatch. Each run is short; the figures asserted are
+// the issue's flat-ground targets and "no fall".
+#include <gtest/gtest.h>
+
+#include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/sim/simulator.hpp"
+
+namespace hzdhlip::sim {
+namespace {
+
+const SimSetup& setup() {
+  static const SimSetup s = loadSimSetup({}, {}, {}, {});
+  return s;
+}
+
+TEST(SimRobustness, KalmanEstimatorForwardWalking) {
+  const Scenario sc = parseScenario(R"(
+duration: 9.0
+command: [[0, 0, 0, 0], [2.0, 0.5, 0, 0]]
+metrics_start: 4.0
+estimator: kalman
+seed: 3
+)", "kalman_forward");
+  const SimResult r = simulate(setup(), sc);
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  EXPECT_LE(r.vx_rmse, 0.05);
+  // The estimate's errors are reported and small (simulated VN-100 + Optitrack).
+  EXPECT_GT(r.est_position_rms, 0.0);
+  EXPECT_LT(r.est_position_rms, 0.005);
+  EXPECT_LT(r.est_velocity_rms, 0.03);
+  EXPECT_LT(r.est_orientation_rms, 0.01);
+}
+
+TEST(SimRobustness, CrossesStepsBlind) {
+  const Scenario sc = parseScenario(R"(
+duration: 12.0
+command: [[0, 0, 0, 0], [2.0, 0.2, 0, 0]]
+terrain: {type: steps, height: 0.02, depth: 0.4, count: 4, start: 0.6}
+)", "steps");
+  const SimResult r = simulate(setup(), sc);
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  // The steps span x = 0.6 .. 2.2 m; the landing follows.
+  EXPECT_GT(r.distance, 1.7);
+}
+
+TEST(SimRobustness, WalksWithTwentyPercentMassError) {
+  for (const char* scale : {"0.8", "1.2"}) {
+    const Scenario sc = parseScenario(std::string(R"(
+duration: 8.0
+command: [[0, 0, 0, 0], [2.0, 0.3, 0, 0]]
+mismatch: {mass_scale: )") + scale + "}\n", std::string("mass_") + scale);
+    const SimResult r = simulate(setup(), sc);
+    EXPECT_FALSE(r.fell) << "mass scale " << scale << ": " << r.fall_reason;
+  }
+}
+
+}  // namespace
+}  // namespace hzdhlip::sim
