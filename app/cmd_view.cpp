@@ -1,22 +1,47 @@
-// hzdhlip view: the interactive viewer (MuJoCo's rendering in a GLFW window).
+// hzdhlip view: the interactive viewer (MuJoCo's rendering in a GLFW window) with the
+// walking controller in the loop.
 //
-//   hzdhlip view [SCENARIO] [--model FILE] [--width W] [--height H] [--duration S]
-//                [--no-harness] [--paused]
+//   hzdhlip view [SCENARIO] [--library FILE] [--model FILE] [--robot FILE] [--controller FILE]
+//                [--width W] [--height H] [--duration S] [--paused] [--json]
+//                [--stand [--no-harness]]
+//
+// The robot walks under control::Controller exactly as in `hzdhlip sim`: every physics step
+// (mj_step at the model's timestep) the controller gets the state from mjData
+// (dyn::fromMujoco, foot contacts from d->contact for the robot file's foot geoms) at the
+// scenario's control rate (default 1 kHz, torques held in between) and writes d->ctrl. It
+// starts from the simulator's balanced start (the stand keyframe lowered onto the floor, COM
+// above the feet's midpoint at the library's z0 by the task-space IK), and R resets to it.
+// With a SCENARIO its command table drives the robot until the first command key; then the
+// keys do, starting from the command of that moment. Its pushes are not applied (P pushes).
+// Terrain is not built: the viewer shows the robot file's scene.
 //
 // Keys and mouse: see src/hzdhlip/viz/viewer.hpp (arrows vx/vy, Q/E yaw rate, P push,
-// space pause, R reset, Esc quit). The overlay shows the command and the measured torso
-// velocity. The simulation is stepped through viz::ViewerCallbacks; this command's
-// callbacks (makeCallbacks below) hold the model's "stand" keyframe by joint PD, with the
-// torso in a soft harness unless --no-harness. A walking controller plugs in by returning
-// its own callbacks from makeCallbacks. Without a display it prints "no display: run under
-// xvfb-run" and exits with code 2.
+// space pause, R reset, Esc quit). The overlay shows the command, the measured torso
+// velocity, the stance foot, the gait speed and the H-LIP step lengths (ctl.status().step,
+// with the nominal ℓ_H), and a fall (a non-foot geom on the floor or the torso below the
+// scenario's fall_height) until R.
+//
+// --stand: no controller; the model's "stand" keyframe held by joint PD, the torso in a soft
+// harness unless --no-harness (for a robot without a gait library yet). --duration S quits
+// at S s of simulated time; --json then prints {sim_time, steps, fell, torso [x, y, z]} on
+// stdout. Without a display it prints "no display: run under xvfb-run" and exits with code 2.
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "command.hpp"
+#include "hzdhlip/control/controller.hpp"
+#include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/viz/render.hpp"
 #include "hzdhlip/viz/viewer.hpp"
@@ -26,60 +51,301 @@ namespace {
 
 struct ViewOpts {
   std::string scenario;
-  std::string model;
+  std::string library, model, robot, controller;
   int width = 1280, height = 800;
   double duration = 0;
+  bool stand = false;
   bool no_harness = false;
   bool paused = false;
+  bool json = false;
 };
 
-// The simulation behind the viewer: the standing model (no controller), reset to "stand".
-viz::ViewerCallbacks makeCallbacks(const mjModel* m, const ViewOpts& o) {
-  viz::StandingOptions stand;
-  stand.harness = !o.no_harness;
-  return viz::standingCallbacks(m, stand);
+std::string fmt3(const char* format, double a, double b = 0, double c = 0, double e = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, format, a, b, c, e);
+  return buf;
+}
+
+// The simulator's start (sim::simulate): the "stand" keyframe (else the robot file's
+// posture), lowered so that the lower foot touches the floor, then balanced by the task-space
+// IK: both feet where they stand, on the floor, the COM above their midpoint at the first
+// library gait's z0, the torso upright, the other joints as they are. At rest.
+// (A copy of the simulator's private start; see the report: it belongs in sim/.)
+std::vector<mjtNum> balancedStart(const sim::SimSetup& setup, const int foot_site[2]) {
+  const mjModel* m = setup.mj.get();
+  const dyn::Model& model = setup.model;
+  MjDataPtr dptr = makeData(m);
+  mjData* d = dptr.get();
+  int base_qadr = -1;
+  for (const auto& jm : model.joints) {
+    if (jm.free) base_qadr = jm.qpos_adr;
+  }
+  if (base_qadr < 0) throw InputError("view: the model has no floating base (free joint)");
+  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
+  if (key >= 0) {
+    mj_resetDataKeyframe(m, d, key);
+  } else {
+    mj_resetData(m, d);
+    Eigen::VectorXd q0 = standingPosture(model, setup.robot), qd0 = Eigen::VectorXd::Zero(model.n);
+    dyn::toMujoco(model, q0, qd0, d->qpos, d->qvel);
+  }
+  mj_forward(m, d);
+  const double zmin = std::min(d->site_xpos[3 * foot_site[0] + 2], d->site_xpos[3 * foot_site[1] + 2]);
+  d->qpos[base_qadr + 2] -= zmin;
+  mj_forward(m, d);
+
+  Eigen::VectorXd q0(model.n), qd0(model.n);
+  dyn::fromMujoco(model, d->qpos, d->qvel, q0, qd0);
+  std::vector<int> joint_tasks;
+  for (const auto& jm : model.joints) {
+    if (jm.free) continue;
+    const std::string& nm = model.coordinate_names[jm.q_index];
+    const bool leg = nm.find("hip_roll") != std::string::npos || nm.find("hip_pitch") != std::string::npos ||
+                     nm.find("knee") != std::string::npos;
+    if (!leg) joint_tasks.push_back(jm.q_index);
+  }
+  control::TaskIk ik(model, setup.robot, joint_tasks);
+  control::IkTargets tg = ik.makeTargets();
+  tg.stance = Side::Left;
+  const Eigen::Vector3d pl(d->site_xpos + 3 * foot_site[0]), pr(d->site_xpos + 3 * foot_site[1]);
+  tg.stance_foot = {pl.x(), pl.y(), 0.0};
+  tg.swing_foot = {pr.x(), pr.y(), 0.0};
+  tg.com = {0.5 * (pl.x() + pr.x()), 0.5 * (pl.y() + pr.y()), setup.library.gaits.front().z0};
+  tg.torso_rpy = {0.0, 0.0, q0[model.joints.front().q_index + 5]};
+  for (size_t k = 0; k < joint_tasks.size(); ++k) tg.joints[k] = q0[joint_tasks[k]];
+  Eigen::VectorXd q = q0;
+  const control::IkResult r = ik.solve(tg, q, 100, 1e-6, 1e-10);
+  if (r.residual < 1e-6) {
+    qd0.setZero();
+    dyn::toMujoco(model, q, qd0, d->qpos, d->qvel);
+  } else {
+    spdlog::warn("view: balanced start posture not found (IK residual {:.2e}); starting from the robot file's",
+                 r.residual);
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0;
+  }
+  return std::vector<mjtNum>(d->qpos, d->qpos + m->nq);
+}
+
+// The closed loop behind the viewer: controller + MuJoCo, one physics step per call.
+struct WalkingLoop {
+  std::shared_ptr<const sim::SimSetup> setup;
+  std::optional<sim::Scenario> scenario;
+  std::unique_ptr<control::Controller> ctl;
+  control::RobotState state;
+  Eigen::VectorXd torque;
+  std::vector<mjtNum> start_qpos;
+  int foot_site[2] = {-1, -1}, foot_geom[2] = {-1, -1};
+  int torso = -1;
+  int n_sub = 1;   // physics steps per control tick
+  long tick = 0;   // physics steps since reset
+  double fall_height = 0.35;
+  bool fell = false;
+  std::string fall_reason;
+  bool keys_used = false;  // the keys drive the command (no longer the scenario's table)
+
+  WalkingLoop(std::shared_ptr<const sim::SimSetup> s, std::optional<sim::Scenario> sc)
+      : setup(std::move(s)), scenario(std::move(sc)) {
+    const mjModel* m = setup->mj.get();
+    for (int k = 0; k < 2; ++k) {
+      const auto& f = setup->robot.foot(static_cast<Side>(k));
+      foot_site[k] = mj_name2id(m, mjOBJ_SITE, f.site.c_str());
+      foot_geom[k] = mj_name2id(m, mjOBJ_GEOM, f.geom.c_str());
+      if (foot_site[k] < 0 || foot_geom[k] < 0) {
+        throw InputError(setup->robot.file.string() + ": foot site '" + f.site + "' or geom '" + f.geom +
+                         "' not in the MuJoCo model");
+      }
+    }
+    torso = mj_name2id(m, mjOBJ_BODY, setup->robot.torso_body.c_str());
+    if (torso < 0) {
+      throw InputError(setup->robot.file.string() + ": torso body '" + setup->robot.torso_body +
+                       "' not in the model");
+    }
+    if (scenario) {
+      const double ratio = 1.0 / (scenario->control_rate * m->opt.timestep);
+      n_sub = static_cast<int>(std::lround(ratio));
+      if (n_sub < 1 || std::abs(ratio - n_sub) > 1e-6) {
+        throw InputError(scenario->name + ": key 'control_rate': expected a divisor of the physics rate " +
+                         std::to_string(1.0 / m->opt.timestep) + " Hz");
+      }
+      fall_height = scenario->fall_height;
+    }
+    start_qpos = balancedStart(*setup, foot_site);
+    ctl = std::make_unique<control::Controller>(setup->model, setup->robot, setup->library, setup->controller);
+    state.q.resize(setup->model.n);
+    state.qd.resize(setup->model.n);
+    state.contact_known = true;
+    torque.setZero(setup->model.nu);
+  }
+
+  void readState(const mjData* d) {
+    state.t = d->time;
+    dyn::fromMujoco(setup->model, d->qpos, d->qvel, state.q, state.qd);
+    state.contact[0] = state.contact[1] = false;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      for (int s = 0; s < 2; ++s) {
+        if (c.geom1 == foot_geom[s] || c.geom2 == foot_geom[s]) state.contact[s] = true;
+      }
+    }
+  }
+
+  void reset(const mjModel* m, mjData* d) {
+    mj_resetData(m, d);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = start_qpos[i];
+    mj_forward(m, d);
+    readState(d);
+    ctl->reset(state);
+    torque.setZero();
+    tick = 0;
+    fell = false;
+    fall_reason.clear();
+  }
+
+  void checkFall(const mjModel* m, const mjData* d) {
+    if (fell) return;
+    for (int i = 0; i < d->ncon && !fell; ++i) {
+      const mjContact& c = d->contact[i];
+      for (int g : {c.geom1, c.geom2}) {
+        if (m->geom_bodyid[g] == 0 || g == foot_geom[0] || g == foot_geom[1]) continue;
+        const char* nm = mj_id2name(m, mjOBJ_GEOM, g);
+        fall_reason = std::string("geom '") + (nm ? nm : "?") + "' on the ground" +
+                      fmt3(" at t = %.2f s", d->time);
+        fell = true;
+        break;
+      }
+    }
+    if (!fell && d->xpos[3 * torso + 2] < fall_height) {
+      fell = true;
+      fall_reason = fmt3("torso below %.2f m at t = %.2f s", fall_height, d->time);
+    }
+  }
+
+  void step(const mjModel* m, mjData* d, const viz::ViewerCommand& c) {
+    if (tick % n_sub == 0) {
+      readState(d);
+      ctl->update(state, control::Command{c.vx, c.vy, c.yaw_rate}, torque);
+      for (int a = 0; a < m->nu; ++a) d->ctrl[a] = torque[a];
+    }
+    mj_step(m, d);
+    ++tick;
+    checkFall(m, d);
+  }
+
+  viz::OverlayLines overlay() const {
+    const control::ControllerStatus& st = ctl->status();
+    viz::OverlayLines lines;
+    lines.emplace_back("stance, steps", std::string(sideName(st.stance)) + ", " + std::to_string(st.steps) +
+                                            fmt3("  (gait vx %+.2f m/s)", st.gait_vx) +
+                                            (st.command_clamped ? "  clamped to the library" : ""));
+    lines.emplace_back("H-LIP step x y", fmt3("%+.3f m  %+.3f m", st.step.x(), st.step.y()));
+    lines.emplace_back("nominal step x y", fmt3("%+.3f m  %+.3f m", st.step_nominal.x(), st.step_nominal.y()));
+    lines.emplace_back("COM vel. (H-LIP)", fmt3("%+.2f m/s  %+.2f m/s", st.com_vel.x(), st.com_vel.y()));
+    if (st.safe_stop) lines.emplace_back("SAFE STOP", "non-finite state: press R");
+    if (fell) lines.emplace_back("FELL", fall_reason + ": press R");
+    return lines;
+  }
+};
+
+viz::ViewerCallbacks walkingCallbacks(const std::shared_ptr<WalkingLoop>& loop) {
+  viz::ViewerCallbacks cb;
+  cb.reset = [loop](const mjModel* m, mjData* d) { loop->reset(m, d); };
+  cb.step = [loop](const mjModel* m, mjData* d, const viz::ViewerCommand& c) { loop->step(m, d, c); };
+  cb.overlay = [loop](const mjModel*, const mjData*) {
+    viz::OverlayLines lines = loop->overlay();
+    if (loop->scenario) {
+      lines.insert(lines.begin(), {"command from", loop->keys_used ? std::string("keys")
+                                                                   : "scenario " + std::filesystem::path(loop->scenario->name).filename().string() +
+                                                                         " (until a key)"});
+    }
+    return lines;
+  };
+  if (loop->scenario) {
+    // The scenario's table until the first command key.
+    cb.command = [loop](const mjModel*, const mjData* d, const viz::ViewerCommand& keys, bool keys_used) {
+      loop->keys_used = keys_used;
+      if (keys_used) return keys;
+      const control::Command c = loop->scenario->commandAt(d->time);
+      return viz::ViewerCommand{c.vx, c.vy, c.yaw_rate};
+    };
+  }
+  return cb;
 }
 
 RunFn setupView(CLI::App& sub) {
   auto o = std::make_shared<ViewOpts>();
-  o->model = defaultModelPath().string();
-  sub.add_option("scenario", o->scenario, "Scenario file (YAML); shown with the standing model")
+  sub.add_option("scenario", o->scenario, "Scenario file (YAML): its command table until a key is pressed")
       ->check(CLI::ExistingFile);
-  sub.add_option("--model", o->model, "MuJoCo model (MJCF)")->capture_default_str();
+  sub.add_option("--library", o->library, "Gait library (default: the bundled one)");
+  sub.add_option("--model", o->model, "MuJoCo scene (default: the robot file's)");
+  sub.add_option("--robot", o->robot, "Robot file (default: data/models/adam/robot.yaml)");
+  sub.add_option("--controller", o->controller, "Controller config (default: data/control/adam.yaml)");
   sub.add_option("--width", o->width, "Window width [px]")->capture_default_str();
   sub.add_option("--height", o->height, "Window height [px]")->capture_default_str();
   sub.add_option("--duration", o->duration, "Quit at this simulation time [s] (0: when closed)")
       ->capture_default_str();
-  sub.add_flag("--no-harness", o->no_harness, "Do not hold the torso (the robot falls over)");
+  sub.add_flag("--stand", o->stand, "No controller: hold the stand keyframe by joint PD (torso in a harness)");
+  sub.add_flag("--no-harness", o->no_harness, "With --stand: do not hold the torso (the robot falls over)");
   sub.add_flag("--paused", o->paused, "Start paused");
+  sub.add_flag("--json", o->json, "At the end print {sim_time, steps, fell, torso} on stdout");
   return [o]() {
     if (o->width < 64 || o->height < 64) {
       throw InputError("--width/--height: expected at least 64 px, got " + std::to_string(o->width) +
                        " x " + std::to_string(o->height));
     }
     if (!(o->duration >= 0)) throw InputError("--duration: expected a time >= 0 s");
+    if (o->no_harness) o->stand = true;
     // The display first, so that a headless machine fails fast and clearly.
     viz::ensureDisplay();
-    auto mj = loadMujocoModel(o->model);
-    auto d = makeData(mj.get());
-    const viz::ViewerCallbacks cb = makeCallbacks(mj.get(), *o);
-    cb.reset(mj.get(), d.get());
-    if (!o->scenario.empty()) {
-      spdlog::info("view: {}: the viewer runs the standing model; its command comes from the keys",
-                   o->scenario);
-    }
+
     viz::ViewerOptions vo;
-    vo.title = "hzdhlip view: " + std::filesystem::path(o->model).filename().string();
     vo.width = o->width;
     vo.height = o->height;
     vo.max_time = o->duration;
     vo.start_paused = o->paused;
-    viz::runViewer(mj.get(), d.get(), cb, vo);
+    std::shared_ptr<WalkingLoop> loop;
+    MjModelPtr stand_model;
+    const mjModel* m = nullptr;
+    viz::ViewerCallbacks cb;
+    if (o->stand) {
+      stand_model = loadMujocoModel(o->model.empty() ? defaultModelPath() : std::filesystem::path(o->model));
+      m = stand_model.get();
+      viz::StandingOptions stand;
+      stand.harness = !o->no_harness;
+      cb = viz::standingCallbacks(m, stand);
+      vo.title = "hzdhlip view (standing): " + std::filesystem::path(o->model.empty() ? defaultModelPath().string() : o->model).filename().string();
+    } else {
+      std::optional<sim::Scenario> sc;
+      if (!o->scenario.empty()) sc = sim::loadScenario(o->scenario);
+      auto setup = std::make_shared<const sim::SimSetup>(sim::loadSimSetup(o->model, o->robot, o->library, o->controller));
+      if (setup->library.gaits.empty()) throw InputError("view: the gait library has no gaits");
+      loop = std::make_shared<WalkingLoop>(setup, std::move(sc));
+      m = setup->mj.get();
+      cb = walkingCallbacks(loop);
+      vo.torso_body = setup->robot.torso_body;
+      const double lo = setup->library.gaits.front().vx, hi = setup->library.gaits.back().vx;
+      vo.vx_max = std::max({std::abs(lo), std::abs(hi), vo.vx_step});
+      vo.title = "hzdhlip view: " + setup->robot.file.parent_path().filename().string() +
+                 (o->scenario.empty() ? "" : ", " + std::filesystem::path(o->scenario).filename().string());
+    }
+    auto d = makeData(m);
+    cb.reset(m, d.get());
+    viz::runViewer(m, d.get(), cb, vo);
+
+    if (o->json) {
+      nlohmann::json j;
+      j["sim_time"] = d->time;
+      j["steps"] = loop ? loop->ctl->status().steps : 0;
+      j["fell"] = loop ? loop->fell : false;
+      if (loop && loop->fell) j["fall_reason"] = loop->fall_reason;
+      const int torso = mj_name2id(m, mjOBJ_BODY, vo.torso_body.c_str());
+      if (torso >= 0) j["torso"] = {d->xpos[3 * torso], d->xpos[3 * torso + 1], d->xpos[3 * torso + 2]};
+      std::cout << j.dump(2) << "\n";
+    }
     return kExitOk;
   };
 }
 
-RegisterCommand reg{"view", "Interactive viewer: keys set the velocity command, P pushes, space pauses",
+RegisterCommand reg{"view", "Interactive viewer: the walking controller; keys set the velocity command, P pushes",
                     setupView};
 
 }  // namespace

@@ -425,6 +425,21 @@ void plotVelocityTracking(const fs::path& file, const std::string& title,
   render(file, f);
 }
 
+void plotTrackingPanels(const fs::path& file, const std::string& title, const std::vector<double>& t,
+                        const std::vector<TrackingPanel>& panels, double window) {
+  checkNonEmpty("tracking panels", panels.size());
+  Figure f;
+  f.title = title;
+  f.width = 1300;
+  f.height = 150 + 380 * static_cast<int>(panels.size());
+  f.rows = static_cast<int>(panels.size());
+  f.cols = 1;
+  for (const TrackingPanel& p : panels) {
+    f.panels.push_back(trackingPanel(p.title, p.ylabel, t, p.command, p.measured, window, p.title));
+  }
+  render(file, f);
+}
+
 void plotTerrainTracking(const fs::path& file, const std::string& title,
                          const std::vector<double>& t, const std::vector<double>& cmd_vx,
                          const std::vector<double>& vx, const std::vector<double>& cmd_vy,

@@ -81,6 +81,18 @@ void plotVelocityTracking(const std::filesystem::path& file, const std::string& 
                           const std::vector<double>& t, const std::vector<double>& command,
                           const std::vector<double>& measured, double window);
 
+// Stacked panels sharing the time axis t, each as in plotVelocityTracking (command, moving
+// average over `window` seconds, ±1σ band), e.g. forward velocity, lateral velocity and yaw
+// rate. Sizes: command and measured of every panel as t; at least one panel.
+struct TrackingPanel {
+  std::string title;   // e.g. "a) forward velocity"
+  std::string ylabel;  // e.g. "COM velocity x [m/s]"
+  std::vector<double> command, measured;
+};
+void plotTrackingPanels(const std::filesystem::path& file, const std::string& title,
+                        const std::vector<double>& t, const std::vector<TrackingPanel>& panels,
+                        double window);
+
 // Two panels, x and y velocity tracking, each as in plotVelocityTracking.
 void plotTerrainTracking(const std::filesystem::path& file, const std::string& title,
                          const std::vector<double>& t, const std::vector<double>& cmd_vx,

@@ -37,7 +37,8 @@ struct ViewerState {
   mjvScene scn;
   mjrContext con;
 
-  ViewerCommand command;
+  ViewerCommand command;   // from the keys
+  bool keys_used = false;  // a command key was pressed
   bool paused = false;
   bool step_once = false;
   bool resync = true;  // re-anchor simulation time to wall time
@@ -74,6 +75,11 @@ void doPush(ViewerState& s, double sign) {
   s.push_until = s.d->time + s.opt->push_duration;
 }
 
+// The command applied: the callback's, else the keys'.
+ViewerCommand appliedCommand(const ViewerState& s) {
+  return s.cb->command ? s.cb->command(s.m, s.d, s.command, s.keys_used) : s.command;
+}
+
 // The viewer's push through xfrc_applied, then one step of the callback.
 void doStep(ViewerState& s) {
   if (!s.cb->push && s.torso >= 0) {
@@ -86,24 +92,34 @@ void doStep(ViewerState& s) {
       s.pushing = false;
     }
   }
-  s.cb->step(s.m, s.d, s.command);
+  s.cb->step(s.m, s.d, appliedCommand(s));
 }
 
 void onKey(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   if (action == GLFW_RELEASE) return;
   ViewerState& s = stateOf(w);
   const ViewerOptions& o = *s.opt;
-  auto bump = [](double& v, double dv, double max) { v = std::clamp(v + dv, -max, max); };
+  // The first command key takes over from the applied command (e.g. a scenario's table)
+  // where it stands.
+  auto bump = [&s](double ViewerCommand::*field, double dv, double max) {
+    if (!s.keys_used) s.command = appliedCommand(s);
+    s.keys_used = true;
+    double& v = s.command.*field;
+    v = std::clamp(v + dv, -max, max);
+  };
   switch (key) {
-    case GLFW_KEY_UP: bump(s.command.vx, o.vx_step, o.vx_max); break;
-    case GLFW_KEY_DOWN: bump(s.command.vx, -o.vx_step, o.vx_max); break;
-    case GLFW_KEY_LEFT: bump(s.command.vy, o.vy_step, o.vy_max); break;
-    case GLFW_KEY_RIGHT: bump(s.command.vy, -o.vy_step, o.vy_max); break;
-    case GLFW_KEY_Q: bump(s.command.yaw_rate, o.yaw_step, o.yaw_max); break;
-    case GLFW_KEY_E: bump(s.command.yaw_rate, -o.yaw_step, o.yaw_max); break;
+    case GLFW_KEY_UP: bump(&ViewerCommand::vx, o.vx_step, o.vx_max); break;
+    case GLFW_KEY_DOWN: bump(&ViewerCommand::vx, -o.vx_step, o.vx_max); break;
+    case GLFW_KEY_LEFT: bump(&ViewerCommand::vy, o.vy_step, o.vy_max); break;
+    case GLFW_KEY_RIGHT: bump(&ViewerCommand::vy, -o.vy_step, o.vy_max); break;
+    case GLFW_KEY_Q: bump(&ViewerCommand::yaw_rate, o.yaw_step, o.yaw_max); break;
+    case GLFW_KEY_E: bump(&ViewerCommand::yaw_rate, -o.yaw_step, o.yaw_max); break;
     case GLFW_KEY_0:
     case GLFW_KEY_KP_0:
-    case GLFW_KEY_BACKSPACE: s.command = ViewerCommand{}; break;
+    case GLFW_KEY_BACKSPACE:
+      s.command = ViewerCommand{};
+      s.keys_used = true;
+      break;
     case GLFW_KEY_P:
       if (action == GLFW_PRESS) doPush(s, (mods & GLFW_MOD_SHIFT) ? -1.0 : 1.0);
       break;
@@ -162,8 +178,8 @@ void drawOverlay(ViewerState& s, const mjrRect& viewport) {
   };
   const ViewerCommand meas = measuredVelocity(s.m, s.d, s.torso);
   line("time", fmt("%.2f s", s.d->time, 0, 0) + (s.paused ? "  (paused)" : ""));
-  line("command vx vy yaw", fmt("%+.2f m/s  %+.2f m/s  %+.2f rad/s", s.command.vx, s.command.vy,
-                                s.command.yaw_rate));
+  const ViewerCommand cmd = appliedCommand(s);
+  line("command vx vy yaw", fmt("%+.2f m/s  %+.2f m/s  %+.2f rad/s", cmd.vx, cmd.vy, cmd.yaw_rate));
   line("measured vx vy yaw", fmt("%+.2f m/s  %+.2f m/s  %+.2f rad/s", meas.vx, meas.vy, meas.yaw_rate));
   if (s.pushing || (!s.cb->push && s.d->time < s.push_until)) {
     line("push", fmt("%+.0f N along y", s.push_force[1], 0, 0));

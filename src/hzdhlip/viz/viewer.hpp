@@ -45,6 +45,13 @@ struct ViewerCallbacks {
   std::function<void(const mjModel* m, mjData* d, const std::array<double, 3>& force)> push;
   // Extra overlay lines after the viewer's own (e.g. the H-LIP step lengths). Optional.
   std::function<OverlayLines(const mjModel* m, const mjData* d)> overlay;
+  // The command actually applied, from the keys' command and whether a command key (arrows,
+  // Q/E, 0, Backspace) was pressed since the viewer started — e.g. a scenario's command
+  // table until the first key. Passed to step and shown in the overlay. Optional (default:
+  // the keys' command).
+  std::function<ViewerCommand(const mjModel* m, const mjData* d, const ViewerCommand& keys,
+                              bool keys_used)>
+      command;
 };
 
 struct ViewerOptions {
