@@ -69,6 +69,18 @@ if(HZDHLIP_BUILD_TESTS)
   gtest_discover_tests(hzdhlip_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()
 
+# Examples: small programs that use the library directly; each also runs as a test.
+file(GLOB HZDHLIP_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)
+foreach(example ${HZDHLIP_EXAMPLES})
+  get_filename_component(name ${example} NAME_WE)
+  add_executable(${name} ${example})
+  target_link_libraries(${name} PRIVATE hzdhlip_lib)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+  if(HZDHLIP_BUILD_TESTS)
+    add_test(NAME Example.${name} COMMAND ${name} 4.0)
+  endif()
+endforeach()
+
 if(HZDHLIP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB HZDHLIP_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)

@@ -12,6 +12,7 @@
 #include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/dynamics/algorithms.hpp"
 #include "hzdhlip/estimation/sim_estimation.hpp"
+#include "hzdhlip/sim/start.hpp"
 #include "hzdhlip/perturb/perturb.hpp"
 #include "hzdhlip/terrain/terrain.hpp"
 #include "hzdhlip/util/error.hpp"
@@ -85,7 +86,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
   }
   const double dt_ctl = n_sub * m->opt.timestep;
 
-  // Start: standing, the lower foot on the floor.
+  // Start: standing, both feet on the floor, the COM above them (startStanding).
   int base_qadr = -1, base_dadr = -1, base_q = 0;
   for (const auto& jm : model.joints) {
     if (jm.free) {
@@ -95,61 +96,12 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     }
   }
   if (base_qadr < 0) throw InputError("simulate: the model has no floating base (free joint)");
-  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
-  if (key >= 0) {
-    mj_resetDataKeyframe(m, d, key);
-  } else {
-    mj_resetData(m, d);
-    Eigen::VectorXd q0 = standingPosture(model, setup.robot), qd0 = Eigen::VectorXd::Zero(model.n);
-    dyn::toMujoco(model, q0, qd0, d->qpos, d->qvel);
-  }
-  mj_forward(m, d);
+  startStanding(m, d, model, setup.robot, setup.library.gaits.front().z0);
   int foot_site[2], foot_geom[2];
   for (int s = 0; s < 2; ++s) {
     const auto& f = setup.robot.foot(static_cast<Side>(s));
     foot_site[s] = mj_name2id(m, mjOBJ_SITE, f.site.c_str());
     foot_geom[s] = mj_name2id(m, mjOBJ_GEOM, f.geom.c_str());
-    if (foot_site[s] < 0 || foot_geom[s] < 0) {
-      throw InputError(setup.robot.file.string() + ": foot site '" + f.site + "' or geom '" + f.geom +
-                       "' not in the MuJoCo model");
-    }
-  }
-  {
-    const double zmin = std::min(d->site_xpos[3 * foot_site[0] + 2], d->site_xpos[3 * foot_site[1] + 2]);
-    d->qpos[base_qadr + 2] -= zmin;
-    mj_forward(m, d);
-  }
-  // Balanced start: both feet where they stand, on the floor; the COM above their midpoint
-  // at the gait's z0; torso upright; the other joints as they are (task-space IK).
-  {
-    Eigen::VectorXd q0(model.n), qd0(model.n);
-    dyn::fromMujoco(model, d->qpos, d->qvel, q0, qd0);
-    std::vector<int> joint_tasks;
-    for (const auto& jm : model.joints) {
-      if (jm.free) continue;
-      const std::string& nm = model.coordinate_names[jm.q_index];
-      const bool leg = nm.find("hip_roll") != std::string::npos || nm.find("hip_pitch") != std::string::npos ||
-                       nm.find("knee") != std::string::npos;
-      if (!leg) joint_tasks.push_back(jm.q_index);
-    }
-    control::TaskIk ik(model, setup.robot, joint_tasks);
-    control::IkTargets tg = ik.makeTargets();
-    tg.stance = Side::Left;
-    const Eigen::Vector3d pl(d->site_xpos + 3 * foot_site[0]), pr(d->site_xpos + 3 * foot_site[1]);
-    tg.stance_foot = {pl.x(), pl.y(), 0.0};
-    tg.swing_foot = {pr.x(), pr.y(), 0.0};
-    tg.com = {0.5 * (pl.x() + pr.x()), 0.5 * (pl.y() + pr.y()), setup.library.gaits.front().z0};
-    tg.torso_rpy = {0.0, 0.0, q0[model.joints.front().q_index + 5]};
-    for (size_t k = 0; k < joint_tasks.size(); ++k) tg.joints[k] = q0[joint_tasks[k]];
-    Eigen::VectorXd q = q0;
-    const control::IkResult r = ik.solve(tg, q, 100, 1e-6, 1e-10);
-    if (r.residual < 1e-6) {
-      qd0.setZero();
-      dyn::toMujoco(model, q, qd0, d->qpos, d->qvel);
-      mj_forward(m, d);
-    } else {
-      spdlog::warn("sim: balanced start posture not found (IK residual {:.2e}); starting from the robot file's", r.residual);
-    }
   }
   const int torso = mj_name2id(m, mjOBJ_BODY, setup.robot.torso_body.c_str());
   if (torso < 0) throw InputError(setup.robot.file.string() + ": torso body '" + setup.robot.torso_body + "' not in the model");
