@@ -2,6 +2,7 @@
 # defaults (defaultControllerConfig()). Tuned in MuJoCo with the synthetic library.
 gain: deadbeat
 step_filter_time: 0.01
+step_integral_gain: 0.0   # 0.1 removes the in-place v_x bias; off: no push benefit (docs)
 step_x_max: 0.25
 step_y_min: 0.03
 step_y_max: 0.45

@@ -1,6 +1,8 @@
 # Lateral push while walking in place: 60 N to the left on the torso for 0.1 s at
 # t = 5.2 s (mid-step, right stance), the paper's push-recovery experiment (recovered within
-# 4 steps). Recovery depends on the push's phase and direction: see docs/controller.md.
+# 4 steps). This phase is one of the few that meets 4 steps: it is NOT evidence of robust
+# recovery. The phase x direction sweep is data/sweeps/push_lateral.yaml; the table is in
+# docs/controller.md ("Push recovery").
 duration: 10.0
 command:
   - [0.0, 0.0, 0.0, 0.0]

@@ -95,6 +95,7 @@ struct Controller::Impl {
   Eigen::Vector2d swing_start = Eigen::Vector2d::Zero();  // swing foot at step start, heading frame
   double stance_yaw_td = 0;      // stance hip yaw measured at touchdown
   double heading_td = 0;         // heading at touchdown
+  Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offset (x only, y stays 0)
 
   Impl(const dyn::Model& m, const RobotConfig& r, const GaitLibrary& l, const ControllerConfig& c)
       : model(m), robot(r), lib(l), cfg(c), data(m) {}
@@ -289,6 +290,13 @@ void Controller::Impl::touchdown(double t, const Eigen::Vector3d& new_stance_pos
   st.impact_v = st.com_vel;
   st.impact_nominal_p = st.nominal_p;
   st.impact_nominal_v = st.nominal_v;
+  if (cfg.step_integral_gain > 0) {
+    // Sagittal only: in the frontal plane the P2 orbit's velocity scales with the width,
+    // so a width offset cannot remove a velocity bias (tried: it narrows the stance).
+    const double emax = cfg.step_integral_error_max, bmax = cfg.step_integral_max;
+    const double ev = std::clamp(st.impact_v.x() - st.impact_nominal_v.x(), -emax, emax);
+    step_bias.x() = std::clamp(step_bias.x() + cfg.step_integral_gain * ev, -bmax, bmax);
+  }
   st.stance = other(st.stance);
   st.steps += 1;
   st.t_step_start = t;
@@ -319,6 +327,7 @@ void Controller::reset(const RobotState& s) {
                      std::to_string(s.q.size()) + " and " + std::to_string(s.qd.size()));
   }
   I.st = ControllerStatus{};
+  I.step_bias.setZero();
   I.started = true;
   I.t_prev = s.t;
   I.new_step = true;
@@ -436,7 +445,8 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
     const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[d], st.com_vel[d], t_rem);
     st.pre_impact_p[d] = z[0];
     st.pre_impact_v[d] = z[1];
-    st.step_raw[d] = Hlip::stepLength(st.step_nominal[d], z, {st.nominal_p[d], st.nominal_v[d]}, K);
+    st.step_raw[d] = Hlip::stepLength(st.step_nominal[d], z, {st.nominal_p[d], st.nominal_v[d]}, K) +
+                     (d == 0 ? 1.0 : mir) * I.step_bias[d];
   }
   // Low-pass filter (restarted at each step) and bounds.
   const double alpha = I.cfg.step_filter_time > 0 ? dt / (I.cfg.step_filter_time + dt) : 1.0;

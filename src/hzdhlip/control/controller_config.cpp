@@ -44,7 +44,10 @@ void ControllerConfig::validate() const {
   require(lqr_R > 0, "lqr.R", "a positive number", lqr_R);
   require(step_filter_time >= 0, "step_filter_time", "a number >= 0", step_filter_time);
   require(step_x_max > 0, "step_x_max", "a positive number", step_x_max);
-  require(step_y_min >= 0, "step_y_min", "a number >= 0", step_y_min);
+  require(step_y_min >= -0.1, "step_y_min", "a number >= -0.1", step_y_min);
+  require(step_integral_gain >= 0, "step_integral_gain", "a number >= 0", step_integral_gain);
+  require(step_integral_error_max >= 0, "step_integral_error_max", "a number >= 0", step_integral_error_max);
+  require(step_integral_max >= 0, "step_integral_max", "a number >= 0", step_integral_max);
   require(step_y_max > step_y_min, "step_y_max", "a number > step_y_min", step_y_max);
   require(stance_yaw_feedback >= 0 && stance_yaw_feedback <= 1, "stance_yaw_feedback", "a number in [0, 1]", stance_yaw_feedback);
   require(swing_yaw_feedback >= 0 && swing_yaw_feedback <= 1, "swing_yaw_feedback", "a number in [0, 1]", swing_yaw_feedback);
@@ -118,6 +121,9 @@ ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
       else if (k == "step_x_max") c.step_x_max = dbl(v, k);
       else if (k == "step_y_min") c.step_y_min = dbl(v, k);
       else if (k == "step_y_max") c.step_y_max = dbl(v, k);
+      else if (k == "step_integral_gain") c.step_integral_gain = dbl(v, k);
+      else if (k == "step_integral_error_max") c.step_integral_error_max = dbl(v, k);
+      else if (k == "step_integral_max") c.step_integral_max = dbl(v, k);
       else if (k == "com_height_for_hlip") c.com_height_for_hlip = dbl(v, k);
       else if (k == "stance_yaw_feedback") c.stance_yaw_feedback = dbl(v, k);
       else if (k == "swing_yaw_feedback") c.swing_yaw_feedback = dbl(v, k);

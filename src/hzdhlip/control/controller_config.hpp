@@ -27,6 +27,13 @@ struct ControllerConfig {
   double step_y_max = 0.35;           //   least / at most this far to its own side [m]
   double step_freeze_phase = 1.0;     // the step length is held from this phase τ on (1: never)
   double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
+  // Integral action on the sagittal step law: at every touchdown the step offset grows by
+  // step_integral_gain · (actual − nominal pre-impact velocity), the error clipped to ±step_integral_error_max and
+  // the offset to ±step_integral_max; ℓ_R gets the offset added. It removes the steady
+  // pre-impact velocity bias of the real robot against the H-LIP (0: off).
+  double step_integral_gain = 0.0;    // [m per m/s, per step]
+  double step_integral_error_max = 0.1;  // [m/s]
+  double step_integral_max = 0.03;    // [m]
   // --- Timing and touchdown --------------------------------------------------------------
   double min_phase = 0.75;            // touchdown accepted only for τ ≥ min_phase
   double max_phase = 1.25;            // time-based fallback: switch stance at τ ≥ max_phase

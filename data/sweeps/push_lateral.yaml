@@ -1,0 +1,9 @@
+# Lateral push recovery over the phase of the step and the push direction (the paper's
+# experiment: 60 N for 0.1 s while walking in place, recovered within 4 steps).
+# 12 push times spread over one step (T_S = 0.25 s) x both directions.
+#   build-push/hzdhlip eval data/sweeps/push_lateral.yaml --jobs 2 --json
+scenario: ../scenarios/push_lateral.yaml
+repeats: 1
+axes:
+  - {name: fy, key: pushes.0.force.1, values: [60, -60]}
+  - {name: t, key: pushes.0.t, values: [5.0, 5.021, 5.042, 5.063, 5.083, 5.104, 5.125, 5.146, 5.167, 5.188, 5.208, 5.229]}
