@@ -142,7 +142,8 @@ RunFn setupSim(CLI::App& sub) {
       ro.multisamples = 0;  // several times cheaper under software GL
       video.open(o->video, vw, vh, kVideoFps, ro);
     }
-    // Tiles: portrait snapshots (2:3) as tall as the video, with the model's antialiasing.
+    // Tiles: portrait snapshots (2:3) as tall as the video, with the model's antialiasing,
+    // through a free camera at the robot's right side that follows its torso.
     const int th = vh, tw = 2 * ((vh * 2 / 3) / 2);
     std::vector<double> tile_times;
     for (int k = 0; k < kTileCount; ++k) tile_times.push_back(sc.duration * k / (kTileCount - 1));
@@ -156,7 +157,11 @@ RunFn setupSim(CLI::App& sub) {
       opt.on_tick = [&](const mjModel* m, mjData* d) {
         if (want_video && video.frameDue(d->time)) video.addFrame(m, d);
         if (want_tiles && tiles.size() < tile_times.size() && d->time >= tile_times[tiles.size()] - 1e-6) {
-          if (!tile_renderer) tile_renderer = std::make_unique<viz::OffscreenRenderer>(m, tw, th);
+          if (!tile_renderer) {
+            // Closer than the video's camera: a free camera 1.8 m to the robot's right.
+            const viz::RenderOptions ro(viz::CameraSpec{"", setup.robot.torso_body, 1.8, 90, -8});
+            tile_renderer = std::make_unique<viz::OffscreenRenderer>(m, tw, th, ro);
+          }
           tiles.push_back(tile_renderer->render(m, d));
         }
       };

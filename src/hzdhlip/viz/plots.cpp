@@ -274,6 +274,15 @@ Panel phasePanel(const std::string& axis, const PhasePlane& plane) {
   }
   int dash = 1;
   for (const auto& s : plane.nominal) {
+    // An orbit that is a single point (the sagittal P1 orbit at zero speed) as a circle: a
+    // line of zero length would not show.
+    const auto [xlo, xhi] = std::minmax_element(s.x.begin(), s.x.end());
+    const auto [ylo, yhi] = std::minmax_element(s.y.begin(), s.y.end());
+    if (*xhi - *xlo < 1e-9 && *yhi - *ylo < 1e-9) {
+      p.curves.push_back(lineCurve(s.name + " (a fixed point)", {s.x.front()}, {s.y.front()},
+                                   std::string("with points pt 6 ps 2.5 lw 3 lc rgb '") + kRed + "'"));
+      continue;
+    }
     p.curves.push_back(lineCurve(s.name, s.x, s.y, lineStyle(kRed, 3, dash)));
     dash = dash == 1 ? 2 : 1;
   }

@@ -229,7 +229,7 @@ std::vector<fs::path> writeSimFigures(const fs::path& dir, const fs::path& csv, 
       const NominalOrbit orbit = nominalOrbit(gait);
       px.nominal = orbit.x;
       py.nominal = orbit.y;
-      nominal_note = fmt::format(", nominal HZD orbit at vx = {}", speed(gait.vx));
+      nominal_note = fmt::format(", nominal orbit of the library gait at vx = {}", speed(gait.vx));
     } catch (const InputError& e) {
       spdlog::warn("plots: no nominal orbit in the phase portrait: {}", e.what());
     }
