@@ -5,6 +5,7 @@
 
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
+#include "hzdhlip/util/files.hpp"
 
 namespace hzdhlip::sim {
 namespace {
@@ -52,6 +53,29 @@ command: [[0, 0, 0, 0], [2.0, 0.3, 0, 0]]
 mismatch: {mass_scale: )") + scale + "}\n", std::string("mass_") + scale);
     const SimResult r = simulate(setup(), sc);
     EXPECT_FALSE(r.fell) << "mass scale " << scale << ": " << r.fall_reason;
+  }
+}
+
+}  // namespace
+}  // namespace hzdhlip::sim
+
+namespace hzdhlip::sim {
+namespace {
+
+// The controller on the bundled HZD gait library (data/gaits/adam_library.yaml) instead of the
+// synthetic stand-in: walking in place without a fall. (Walking on HZD gaits is not yet robust:
+// some speed ramps fall in the first steps; see the issue notes. This test only asserts what
+// holds.)
+TEST(SimHzdLibrary, WalksInPlaceOnHzdGaits) {
+  const SimSetup s = loadSimSetup({}, {}, dataDir() / "gaits" / "adam_library.yaml", {});
+  ASSERT_GE(s.library.gaits.size(), 9u);
+  for (const char* vx : {"0.0"}) {
+    const Scenario sc = parseScenario(std::string("duration: 8.0\ncommand: [[0, 0, 0, 0], [2.0, ") + vx +
+                                          ", 0, 0]]\nmetrics_start: 4.0\n",
+                                      std::string("hzd_") + vx);
+    const SimResult r = simulate(s, sc);
+    EXPECT_FALSE(r.fell) << "vx " << vx << ": " << r.fall_reason;
+    EXPECT_LE(r.vx_rmse, 0.1) << "vx " << vx;
   }
 }
 
