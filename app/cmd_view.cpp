@@ -9,8 +9,9 @@
 // (mj_step at the model's timestep) the controller gets the state from mjData
 // (dyn::fromMujoco, foot contacts from d->contact for the robot file's foot geoms) at the
 // scenario's control rate (default 1 kHz, torques held in between) and writes d->ctrl. It
-// starts from the simulator's balanced start (the stand keyframe lowered onto the floor, COM
-// above the feet's midpoint at the library's z0 by the task-space IK), and R resets to it.
+// starts from the simulator's start (sim::startStanding: the stand keyframe lowered onto the
+// floor, COM above the feet's midpoint at the library's z0 by the task-space IK), and R
+// resets to it.
 // With a SCENARIO its command table drives the robot until the first command key; then the
 // keys do, starting from the command of that moment. Its pushes are not applied (P pushes).
 // Terrain is not built: the viewer shows the robot file's scene.
@@ -38,10 +39,10 @@
 
 #include "command.hpp"
 #include "hzdhlip/control/controller.hpp"
-#include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
+#include "hzdhlip/sim/start.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/viz/render.hpp"
 #include "hzdhlip/viz/viewer.hpp"
@@ -66,66 +67,6 @@ std::string fmt3(const char* format, double a, double b = 0, double c = 0, doubl
   return buf;
 }
 
-// The simulator's start (sim::simulate): the "stand" keyframe (else the robot file's
-// posture), lowered so that the lower foot touches the floor, then balanced by the task-space
-// IK: both feet where they stand, on the floor, the COM above their midpoint at the first
-// library gait's z0, the torso upright, the other joints as they are. At rest.
-// (A copy of the simulator's private start; see the report: it belongs in sim/.)
-std::vector<mjtNum> balancedStart(const sim::SimSetup& setup, const int foot_site[2]) {
-  const mjModel* m = setup.mj.get();
-  const dyn::Model& model = setup.model;
-  MjDataPtr dptr = makeData(m);
-  mjData* d = dptr.get();
-  int base_qadr = -1;
-  for (const auto& jm : model.joints) {
-    if (jm.free) base_qadr = jm.qpos_adr;
-  }
-  if (base_qadr < 0) throw InputError("view: the model has no floating base (free joint)");
-  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
-  if (key >= 0) {
-    mj_resetDataKeyframe(m, d, key);
-  } else {
-    mj_resetData(m, d);
-    Eigen::VectorXd q0 = standingPosture(model, setup.robot), qd0 = Eigen::VectorXd::Zero(model.n);
-    dyn::toMujoco(model, q0, qd0, d->qpos, d->qvel);
-  }
-  mj_forward(m, d);
-  const double zmin = std::min(d->site_xpos[3 * foot_site[0] + 2], d->site_xpos[3 * foot_site[1] + 2]);
-  d->qpos[base_qadr + 2] -= zmin;
-  mj_forward(m, d);
-
-  Eigen::VectorXd q0(model.n), qd0(model.n);
-  dyn::fromMujoco(model, d->qpos, d->qvel, q0, qd0);
-  std::vector<int> joint_tasks;
-  for (const auto& jm : model.joints) {
-    if (jm.free) continue;
-    const std::string& nm = model.coordinate_names[jm.q_index];
-    const bool leg = nm.find("hip_roll") != std::string::npos || nm.find("hip_pitch") != std::string::npos ||
-                     nm.find("knee") != std::string::npos;
-    if (!leg) joint_tasks.push_back(jm.q_index);
-  }
-  control::TaskIk ik(model, setup.robot, joint_tasks);
-  control::IkTargets tg = ik.makeTargets();
-  tg.stance = Side::Left;
-  const Eigen::Vector3d pl(d->site_xpos + 3 * foot_site[0]), pr(d->site_xpos + 3 * foot_site[1]);
-  tg.stance_foot = {pl.x(), pl.y(), 0.0};
-  tg.swing_foot = {pr.x(), pr.y(), 0.0};
-  tg.com = {0.5 * (pl.x() + pr.x()), 0.5 * (pl.y() + pr.y()), setup.library.gaits.front().z0};
-  tg.torso_rpy = {0.0, 0.0, q0[model.joints.front().q_index + 5]};
-  for (size_t k = 0; k < joint_tasks.size(); ++k) tg.joints[k] = q0[joint_tasks[k]];
-  Eigen::VectorXd q = q0;
-  const control::IkResult r = ik.solve(tg, q, 100, 1e-6, 1e-10);
-  if (r.residual < 1e-6) {
-    qd0.setZero();
-    dyn::toMujoco(model, q, qd0, d->qpos, d->qvel);
-  } else {
-    spdlog::warn("view: balanced start posture not found (IK residual {:.2e}); starting from the robot file's",
-                 r.residual);
-    for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0;
-  }
-  return std::vector<mjtNum>(d->qpos, d->qpos + m->nq);
-}
-
 // The closed loop behind the viewer: controller + MuJoCo, one physics step per call.
 struct WalkingLoop {
   std::shared_ptr<const sim::SimSetup> setup;
@@ -133,7 +74,6 @@ struct WalkingLoop {
   std::unique_ptr<control::Controller> ctl;
   control::RobotState state;
   Eigen::VectorXd torque;
-  std::vector<mjtNum> start_qpos;
   int foot_site[2] = {-1, -1}, foot_geom[2] = {-1, -1};
   int torso = -1;
   int n_sub = 1;   // physics steps per control tick
@@ -169,7 +109,6 @@ struct WalkingLoop {
       }
       fall_height = scenario->fall_height;
     }
-    start_qpos = balancedStart(*setup, foot_site);
     ctl = std::make_unique<control::Controller>(setup->model, setup->robot, setup->library, setup->controller);
     state.q.resize(setup->model.n);
     state.qd.resize(setup->model.n);
@@ -191,8 +130,7 @@ struct WalkingLoop {
 
   void reset(const mjModel* m, mjData* d) {
     mj_resetData(m, d);
-    for (int i = 0; i < m->nq; ++i) d->qpos[i] = start_qpos[i];
-    mj_forward(m, d);
+    sim::startStanding(m, d, setup->model, setup->robot, setup->library.gaits.front().z0);
     readState(d);
     ctl->reset(state);
     torque.setZero();
