@@ -8,6 +8,7 @@
 // Scenario keys: docs/scenario-format.md. --json prints one object on stdout: fell,
 // fall_reason, safe_stop, sim_time, steps, vx_rmse, vy_rmse, yaw_rate_rmse, distance,
 // pushes [{t, recovered, recovery_steps}], realtime_factor, control_us_mean, control_us_max,
+// estimator {position_rms, velocity_rms, orientation_rms} (with estimator: kalman),
 // and outputs {plots: [...], video, tiles, log} (null for an output not asked for).
 //
 // --plots DIR: the figures of viz::writeSimFigures (docs/guide.md), drawn from the run's
@@ -216,6 +217,12 @@ RunFn setupSim(CLI::App& sub) {
     j["realtime_factor"] = r.realtime_factor;
     j["control_us_mean"] = r.control_us_mean;
     j["control_us_max"] = r.control_us_max;
+    if (r.est_position_rms >= 0) {
+      // estimator: kalman — RMS errors of the estimate against the truth, from metrics_start.
+      j["estimator"] = {{"position_rms", r.est_position_rms},
+                        {"velocity_rms", r.est_velocity_rms},
+                        {"orientation_rms", r.est_orientation_rms}};
+    }
     nlohmann::json out;
     out["plots"] = plots_out;
     out["video"] = want_video ? nlohmann::json(o->video) : nlohmann::json(nullptr);
@@ -238,6 +245,10 @@ RunFn setupSim(CLI::App& sub) {
     }
     std::cout << "  real-time factor " << r.realtime_factor << ", control tick " << r.control_us_mean
               << " us mean, " << r.control_us_max << " us max\n";
+    if (r.est_position_rms >= 0) {
+      std::cout << "  estimate RMS error: position " << r.est_position_rms << " m, velocity " << r.est_velocity_rms
+                << " m/s, orientation " << r.est_orientation_rms << " rad\n";
+    }
     if (!o->log.empty()) std::cout << "  log: " << o->log << "\n";
     for (const auto& f : plots_out) std::cout << "  plot: " << f << "\n";
     if (want_video) std::cout << "  video: " << o->video << "\n";
