@@ -114,29 +114,24 @@ void Eskf::update(const Eigen::Matrix<double, M, 1>& residual, const Eigen::Matr
   bg_ += dx.segment<3>(12);
 }
 
-void Eskf::correctPosition(double t_measured, const Vec3& p_measured) {
-  const Past& past = pastState(t_measured);
+void Eskf::correctBlock(int block, const Vec3& residual, double std_dev) {
+  // A direct measurement of one 3-vector of the error state: H = [0 .. I .. 0].
   Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
-  H.block<3, 3>(0, 0).setIdentity();
-  const Vec3 r = p_measured - past.p;
-  update<3>(r, H, Mat3::Identity() * noise_.position_noise * noise_.position_noise);
+  H.block<3, 3>(0, block).setIdentity();
+  update<3>(residual, H, Mat3::Identity() * std_dev * std_dev);
+}
+
+void Eskf::correctPosition(double t_measured, const Vec3& p_measured) {
+  correctBlock(0, p_measured - pastState(t_measured).p, noise_.position_noise);
 }
 
 void Eskf::correctVelocity(double t_measured, const Vec3& v_measured) {
-  const Past& past = pastState(t_measured);
-  Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
-  H.block<3, 3>(0, 3).setIdentity();
-  const Vec3 r = v_measured - past.v;
-  update<3>(r, H, Mat3::Identity() * noise_.velocity_noise * noise_.velocity_noise);
+  correctBlock(3, v_measured - pastState(t_measured).v, noise_.velocity_noise);
 }
 
 void Eskf::correctOrientation(double t_measured, const Mat3& R_measured) {
-  const Past& past = pastState(t_measured);
-  Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
-  H.block<3, 3>(0, 6).setIdentity();
   // R_measured = R Exp(δθ)  =>  δθ = Log(Rᵀ R_measured).
-  const Vec3 r = logSO3(past.R.transpose() * R_measured);
-  update<3>(r, H, Mat3::Identity() * noise_.orientation_noise * noise_.orientation_noise);
+  correctBlock(6, logSO3(pastState(t_measured).R.transpose() * R_measured), noise_.orientation_noise);
 }
 
 }  // namespace hzdhlip::est

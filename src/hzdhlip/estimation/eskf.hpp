@@ -74,6 +74,8 @@ class Eskf {
   void update(const Eigen::Matrix<double, M, 1>& residual, const Eigen::Matrix<double, M, 15>& H,
               const Eigen::Matrix<double, M, M>& Rn);
   void record();
+  // Update with a direct measurement of the error-state block starting at `block`.
+  void correctBlock(int block, const Vec3& residual, double std_dev);
 
   EskfNoise noise_;
   Vec3 g_;
