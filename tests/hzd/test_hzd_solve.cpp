@@ -332,5 +332,22 @@ TEST(HzdBundledLibrary, CoversTheSpeedsAndMatchesTheHlipStates) {
   }
 }
 
+// The swing-progress constraint: every bundled gait's swing_x coefficients move monotonically
+// towards the touchdown point (constant for the in-place gait), so the controller's
+// normalisation by their span (eq:swf_x_modified) stays bounded.
+TEST(HzdBundledLibrary, SwingXIsMonotone) {
+  const auto file = dataDir() / "gaits" / "adam_library.yaml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not built yet";
+  for (const Gait& g : loadGaitLibrary(file).gaits) {
+    const auto& c = g.output("swing_x").coeffs;
+    for (size_t i = 0; i + 1 < c.size(); ++i) {
+      const double step = c[i + 1] - c[i];
+      if (g.vx > 0) EXPECT_GE(step, -1e-7) << "vx " << g.vx << " coefficient " << i;
+      if (g.vx < 0) EXPECT_LE(step, 1e-7) << "vx " << g.vx << " coefficient " << i;
+      if (g.vx == 0) EXPECT_NEAR(step, 0.0, 1e-7) << "coefficient " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hzdhlip::hzd

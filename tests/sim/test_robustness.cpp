@@ -63,13 +63,12 @@ namespace hzdhlip::sim {
 namespace {
 
 // The controller on the bundled HZD gait library (data/gaits/adam_library.yaml) instead of the
-// synthetic stand-in: walking in place without a fall. (Walking on HZD gaits is not yet robust:
-// some speed ramps fall in the first steps; see the issue notes. This test only asserts what
-// holds.)
-TEST(SimHzdLibrary, WalksInPlaceOnHzdGaits) {
+// synthetic stand-in: walking in place, and a slow ramp from rest to 0.3 m/s (which fell in its
+// first step before the optimiser made swing_x monotone: eq:swf_x_modified divides by its span).
+TEST(SimHzdLibrary, WalksInPlaceAndRampsUpOnHzdGaits) {
   const SimSetup s = loadSimSetup({}, {}, dataDir() / "gaits" / "adam_library.yaml", {});
   ASSERT_GE(s.library.gaits.size(), 9u);
-  for (const char* vx : {"0.0"}) {
+  for (const char* vx : {"0.0", "0.3"}) {
     const Scenario sc = parseScenario(std::string("duration: 8.0\ncommand: [[0, 0, 0, 0], [2.0, ") + vx +
                                           ", 0, 0]]\nmetrics_start: 4.0\n",
                                       std::string("hzd_") + vx);

@@ -333,6 +333,30 @@ class TouchdownConstraint : public AutoDiffBlock<TouchdownConstraint> {
   double sx_, sy_;
 };
 
+// Swing-foot progress (essential constraint on the Bézier coefficients of swing_x): the
+// swing foot moves monotonically from its start to its touchdown point,
+//   sign(v_x) (α_{i+1} − α_i) >= 0,  i = 0 .. degree − 1    [m]
+// (all equal for v_x = 0: the foot lifts and lands in place). Without it the optimiser may
+// swing the foot back mid-step, and the controller's normalisation eq:swf_x_modified, which
+// divides by α_last − α_0, blows up for gaits blended near v_x = 0.
+// Variables: the swing_x coefficients.
+class SwingProgressConstraint : public AutoDiffBlock<SwingProgressConstraint> {
+ public:
+  SwingProgressConstraint(const VariableLayout& L, int swing_x_output, double vx)
+      : AutoDiffBlock("swing_progress", indexRange(L.alpha(swing_x_output), L.coeffs()), L.coeffs() - 1) {
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < rows(); ++i) {
+      lower[i] = vx < 0 ? -inf : 0.0;
+      upper[i] = vx > 0 ? inf : 0.0;
+    }
+  }
+  template <class S>
+  void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
+    g.resize(x.size() - 1);
+    for (int i = 0; i + 1 < x.size(); ++i) g[i] = x[i + 1] - x[i];
+  }
+};
+
 // HLIP constraints at the pre-impact state (paper eq:hlip_constraints), COM relative to
 // the stance foot:
 //   c_x − x_st = p1*,  ċ_x − ẋ_st = v1*    (period-1 orbit for v_x)

@@ -1,5 +1,7 @@
 #include "hzdhlip/hzd/problem.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -101,6 +103,13 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   const Eigen::Vector3d end = swingEnd();
   add(std::make_unique<TouchdownConstraint>(biped, L, end.x(), end.y(), config.touchdown_velocity));
   add(std::make_unique<HlipPreImpactConstraint>(biped, L, target_));
+  {
+    const auto& names = biped.output_names;
+    const auto it = std::find(names.begin(), names.end(), "swing_x");
+    if (it != names.end()) {
+      add(std::make_unique<SwingProgressConstraint>(L, static_cast<int>(it - names.begin()), vx_));
+    }
+  }
 
   for (const auto& c : constraints_) {
     row_offset_.push_back(rows_);
