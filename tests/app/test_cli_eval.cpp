@@ -2,25 +2,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
+#include "cli_run.hpp"
+
 #include <cstdio>
 #include <fstream>
 
+namespace hzdhlip {
 namespace {
 
-struct RunResult {
-  int code;
-  std::string out;
-};
-
-RunResult runTool(const std::string& args) {
-  const std::string cmd = std::string(HZDHLIP_CLI) + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  return {WEXITSTATUS(pclose(p)), out};
-}
+using test::runTool;
 
 TEST(CliEval, ShortSweepGivesATablePerCell) {
   const std::string dir = ::testing::TempDir();
@@ -63,3 +53,4 @@ TEST(CliEval, BadSweepsExitWithCode2AndWriteNothing) {
 }
 
 }  // namespace
+}  // namespace hzdhlip

@@ -2,28 +2,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
+#include "cli_run.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <string>
 
+namespace hzdhlip {
 namespace {
 
-struct RunResult {
-  int code;
-  std::string out;
-};
-
-// Runs the built tool; stdout captured, stderr discarded.
-RunResult runTool(const std::string& args) {
-  const std::string cmd = std::string(HZDHLIP_CLI) + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+using test::runTool;
 
 TEST(CliModel, JsonSummaryOfTheBundledModel) {
   const auto r = runTool("model --json");
@@ -50,3 +38,4 @@ TEST(CliModel, BadModelFilesExitWithCode2) {
 }
 
 }  // namespace
+}  // namespace hzdhlip
