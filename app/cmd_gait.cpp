@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "hzdhlip/hzd/config.hpp"
+#include "hzdhlip/hzd/initial_guess.hpp"
 #include "hzdhlip/hzd/problem.hpp"
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzdhlip/hzd/solver.hpp"
@@ -29,7 +30,7 @@ RunFn setupGait(CLI::App& sub) {
   sub.add_option("--robot", o->robot, "Robot file (feet, mirror, standing posture)")->capture_default_str();
   sub.add_option("--model", o->model, "MuJoCo model (default: the robot file's)");
   sub.add_option("--config", o->config, "Optimiser options (YAML)")->capture_default_str();
-  sub.add_option("--init", o->init, "Initial guess from a gait file");
+  sub.add_option("--init", o->init, "Initial guess from a gait file (same model; resampled to the nodes)");
   sub.add_option("--out", o->out, "Gait file to write (.yaml or .json), only on success")->required();
   sub.add_flag("--json", o->json, "Print one JSON summary on stdout");
   return [o]() {
@@ -39,7 +40,12 @@ RunFn setupGait(CLI::App& sub) {
     Gait init;
     hzd::SolveOptions so;
     if (!o->init.empty()) {
-      init = loadGait(o->init);
+      init = loadGait(o->init);  // errors name the file
+      try {
+        hzd::checkInitGait(problem, init);
+      } catch (const InputError& e) {
+        throw InputError(o->init + ": " + e.what());
+      }
       so.init_gait = &init;
     }
     // The output's extension is checked before the (long) solve.

@@ -1,5 +1,6 @@
 // hzdhlip library: a gait library over a range of speeds, each gait warm-started from
-// its neighbour; written only when every speed solved.
+// its neighbour; written only when every speed solved. With --init LIBRARY, an existing
+// library is extended: its gaits are kept and warm-start the new speeds.
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -27,7 +28,7 @@ void printBar(int done, int total, const std::string& text) {
 
 RunFn setupLibrary(CLI::App& sub) {
   struct Opts {
-    std::string vx, robot, model, config, out;
+    std::string vx, robot, model, config, init, out;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
@@ -37,6 +38,9 @@ RunFn setupLibrary(CLI::App& sub) {
   sub.add_option("--robot", o->robot, "Robot file (feet, mirror, standing posture)")->capture_default_str();
   sub.add_option("--model", o->model, "MuJoCo model (default: the robot file's)");
   sub.add_option("--config", o->config, "Optimiser options (YAML)")->capture_default_str();
+  sub.add_option("--init", o->init,
+                 "Existing library to extend: its gaits are kept in --out (speeds already in it are not solved "
+                 "again) and the new speeds are warm-started from the nearest gait; --out may be the same file");
   sub.add_option("--out", o->out, "Library file to write (.yaml or .json), only when all speeds solve")->required();
   sub.add_flag("--json", o->json, "Print one JSON summary on stdout");
   return [o]() {
@@ -52,8 +56,13 @@ RunFn setupLibrary(CLI::App& sub) {
     auto progress = [&](int done, int total, const hzd::LibraryEntry& e, bool finished) {
       char buf[256];
       done_count = done;
+      total_count = total;
       if (!finished) {
-        std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s (%s)", e.vx, e.warm_started ? "warm" : "cold");
+        if (e.warm_started) {
+          std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s (warm from %+.3f)", e.vx, e.warm_vx);
+        } else {
+          std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s (cold)", e.vx);
+        }
         current = buf;
         printBar(done, total, current);
         return;
@@ -73,7 +82,21 @@ RunFn setupLibrary(CLI::App& sub) {
       }
       return true;
     };
-    const hzd::LibraryResult r = hzd::buildLibrary(biped, config, speeds, progress, iteration);
+    hzd::LibraryResult r;
+    if (o->init.empty()) {
+      r = hzd::buildLibrary(biped, config, speeds, progress, iteration);
+    } else {
+      const GaitLibrary existing = loadGaitLibrary(o->init);  // errors name the file
+      try {
+        r = hzd::extendLibrary(biped, config, existing, speeds, progress, iteration);
+      } catch (const InputError& e) {
+        throw InputError(o->init + ": " + e.what());
+      }
+      if (!r.kept.empty()) {
+        std::cerr << "hzdhlip library: " << r.kept.size() << " of " << speeds.size() << " speeds already in "
+                  << o->init << ", kept as they are\n";
+      }
+    }
     if (r.success()) saveGaitLibrary(r.library, o->out);
 
     if (o->json) {
@@ -84,22 +107,26 @@ RunFn setupLibrary(CLI::App& sub) {
       for (const auto& e : r.entries) {
         gaits.push_back({{"vx", e.vx},
                          {"status", e.solution.status},
+                         {"ipopt_status", e.solution.ipopt_status},
                          {"iterations", e.solution.iterations},
                          {"seconds", e.solution.seconds},
                          {"eval_seconds", e.solution.eval_seconds},
                          {"constraint_violation", e.solution.constraint_violation},
                          {"cost", e.solution.cost},
                          {"warm_started", e.warm_started},
+                         {"warm_from", e.warm_started ? nlohmann::json(e.warm_vx) : nlohmann::json(nullptr)},
                          {"retried_cold", e.retried_cold}});
       }
       j["gaits"] = gaits;
+      j["kept"] = r.kept;
+      j["library_gaits"] = r.success() ? static_cast<int>(r.library.gaits.size()) : 0;
       j["out"] = r.success() ? nlohmann::json(o->out) : nlohmann::json(nullptr);
       std::cout << j.dump(2) << "\n";
     }
     if (!r.success()) {
-      std::cerr << "hzdhlip: failed: " << r.failed.size() << " of " << speeds.size() << " speeds did not solve:";
+      std::cerr << "hzdhlip: failed: " << r.failed.size() << " of " << r.entries.size() << " speeds did not solve:";
       for (double v : r.failed) std::cerr << " " << v;
-      std::cerr << " m/s; " << o->out << " was not written\n";
+      std::cerr << " m/s; " << o->out << " was not written" << (o->init == o->out ? " (left as it was)" : "") << "\n";
       return kExitFailure;
     }
     std::cerr << "hzdhlip library: wrote " << r.library.gaits.size() << " gaits to " << o->out << "\n";

@@ -1,7 +1,10 @@
 # Coarse optimiser options (4 Hermite-Simpson intervals, degree-4 Beziers): the bundled
 # data/gaits/adam_library.yaml was built with
 #   hzdhlip library --vx=-0.3:0.1:0.5 --config data/hzd/coarse.yaml --out data/gaits/adam_library.yaml
-# (about 7 minutes on 2 busy cores). Keys: docs/hzd.md.
+# (about 7 minutes on 2 busy cores), then extended to 1.2 m/s (max_step_length) with
+#   hzdhlip library --vx=0.6:0.1:1.2 --init data/gaits/adam_library.yaml --config data/hzd/coarse.yaml \
+#       --out data/gaits/adam_library.yaml
+# (about 6 minutes). Keys: docs/hzd.md.
 intervals: 4
 bezier_degree: 4
 lbfgs_memory: 6

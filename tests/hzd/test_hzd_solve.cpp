@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -255,6 +256,43 @@ TEST(HzdSolve, OutputsMatchAndTheGaitFileRoundTrips) {
   std::filesystem::remove(f);
 }
 
+// ---- Initial guess from a gait file (gait --init, library --init).
+
+// The bundled gait at vx (data/gaits/adam_library.yaml, built with the coarse options).
+Gait bundledGait(double vx) {
+  for (const Gait& g : loadGaitLibrary(dataDir() / "gaits" / "adam_library.yaml").gaits) {
+    if (std::abs(g.vx - vx) < 1e-9) return g;
+  }
+  throw std::runtime_error("no bundled gait at the speed");
+}
+
+// Known answer: a solved gait given back as the initial guess is (up to the bound push of
+// 1e-6) a solution already, so the re-solve stays there: few iterations, the same cost and
+// the same trajectories. Needs the warm settings warm_mu_strategy: monotone and
+// warm_mu_init: 1e-6 (measured: 20 iterations, 6 s); with the defaults (adaptive, 1e-4) the
+// same re-solve took 533 iterations (docs/hzd.md); the cold solve about 580 (cost 0.40).
+TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
+  const Gait init = bundledGait(kVx);
+  const Solved& cold = solved();  // the cold solve of the same problem, for comparison
+  ASSERT_TRUE(cold.solution.success);
+  HzdConfig c = coarseConfig();
+  c.warm_mu_strategy = "monotone";
+  c.warm_mu_init = 1e-6;
+  const GaitProblem p(cold.biped, c, kVx);
+  SolveOptions so;
+  so.init_gait = &init;
+  const GaitSolution s = solveGait(p, so);
+  std::fprintf(stderr, "[re-solve from the bundled gait] %s: %d iterations, %.1f s, cost %.7f (bundled %.7f)\n",
+               s.status.c_str(), s.iterations, s.seconds, s.cost, init.solver.cost);
+  ASSERT_TRUE(s.success) << s.status << " / " << s.ipopt_status;
+  EXPECT_LE(s.iterations, 60);
+  EXPECT_LT(4 * s.iterations, cold.solution.iterations);
+  EXPECT_NEAR(s.cost, init.solver.cost, 1e-4 * init.solver.cost);
+  const Gait g = toGait(p, s);
+  EXPECT_LE((g.q - init.q).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LE((g.torque - init.torque).cwiseAbs().maxCoeff(), 0.5);  // [N m], of up to 33.5
+}
+
 // ---- Command line: failures write nothing.
 
 int runCli(const std::string& args, std::string* out = nullptr) {
@@ -301,6 +339,115 @@ TEST(HzdCli, SolverFailureExitsOneAndLeavesAnExistingFile) {
   EXPECT_EQ(line, "old content");
 }
 
+// Runs the tool with stderr captured (runCli discards it).
+int runCliWithStderr(const std::string& args, std::string& err) {
+  const std::string log = ::testing::TempDir() + "hzd_cli_stderr.txt";
+  const std::string cmd = std::string("'") + HZDHLIP_CLI + "' " + args + " >/dev/null 2>'" + log + "'";
+  const int status = std::system(cmd.c_str());
+  err = readTextFile(log);
+  std::filesystem::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string fileBytes(const std::string& f) { return readTextFile(f); }
+
+// gait --init: a missing file or a gait of other coordinates exits 2, the message names the
+// file, nothing is written; library --init with a library of other options likewise.
+TEST(HzdCli, BadInitExitsTwoNamingTheFile) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "hzd_init_out.yaml";
+  std::filesystem::remove(out);
+  const std::string coarse = (dataDir() / "hzd" / "coarse.yaml").string();
+  std::string err;
+
+  const std::string missing = dir + "hzd_no_such_gait.yaml";
+  std::filesystem::remove(missing);
+  EXPECT_EQ(runCliWithStderr("gait --vx 0.2 --config '" + coarse + "' --init '" + missing + "' --out '" + out + "'", err), 2);
+  EXPECT_NE(err.find(missing), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  Gait other = bundledGait(kVx);
+  other.coordinates[0] = "base_x";  // a gait of another model's coordinates
+  const std::string wrong = dir + "hzd_init_wrong_coordinates.yaml";
+  saveGait(other, wrong);
+  EXPECT_EQ(runCliWithStderr("gait --vx 0.2 --config '" + coarse + "' --init '" + wrong + "' --out '" + out + "'", err), 2);
+  EXPECT_NE(err.find(wrong), std::string::npos) << err;
+  EXPECT_NE(err.find("coordinates"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(wrong);
+
+  // The bundled library has 9 nodes per gait (coarse); the default options have 21.
+  const std::string lib = (dataDir() / "gaits" / "adam_library.yaml").string();
+  EXPECT_EQ(runCliWithStderr("library --vx 0.6 --init '" + lib + "' --out '" + out + "'", err), 2);
+  EXPECT_NE(err.find(lib), std::string::npos) << err;
+  EXPECT_NE(err.find("node count"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(runCliWithStderr("library --vx 0.6 --config '" + coarse + "' --init '" + missing + "' --out '" + out + "'", err), 2);
+  EXPECT_NE(err.find(missing), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// library --init: speeds already in the library are kept (the file is rewritten byte for
+// byte); a failing new speed leaves the file as it was (exit 1); a new speed is solved
+// warm from its nearest gait and merged, the existing gaits unchanged.
+TEST(HzdCli, LibraryInitKeepsTheExistingGaitsAndMergesNewOnes) {
+  const std::string dir = ::testing::TempDir();
+  const std::string bundled = (dataDir() / "gaits" / "adam_library.yaml").string();
+  const std::string lib = dir + "hzd_init_library.yaml";
+  std::filesystem::copy_file(bundled, lib, std::filesystem::copy_options::overwrite_existing);
+  const std::string original = fileBytes(lib);
+  const GaitLibrary before = loadGaitLibrary(lib);
+  const std::string coarse = (dataDir() / "hzd" / "coarse.yaml").string();
+
+  std::string json;
+  EXPECT_EQ(runCli("library --vx=0.1:0.1:0.3 --config '" + coarse + "' --init '" + lib + "' --out '" + lib + "' --json", &json), 0);
+  auto j = nlohmann::json::parse(json);
+  EXPECT_EQ(j.at("gaits").size(), 0u);
+  EXPECT_EQ(j.at("kept").size(), 3u);
+  EXPECT_EQ(fileBytes(lib), original);
+
+  // A new speed that cannot solve in 3 iterations (warm, then cold): exit 1, file unchanged.
+  const std::string short_cfg = dir + "hzd_init_short.yaml";
+  std::ofstream(short_cfg) << "intervals: 4\nbezier_degree: 4\nmax_iterations: 3\nprint_progress: false\n";
+  EXPECT_EQ(runCli("library --vx 0.25 --config '" + short_cfg + "' --init '" + lib + "' --out '" + lib + "' --json", &json), 1);
+  j = nlohmann::json::parse(json);
+  EXPECT_EQ(j.at("failed").size(), 1u);
+  EXPECT_EQ(j.at("gaits").at(0).at("retried_cold"), true);
+  EXPECT_EQ(fileBytes(lib), original);
+
+  // A new speed near a bundled one (0.21 m/s: warm from 0.2), with the fast warm settings
+  // (measured: 120 iterations, 12 s of CPU).
+  const std::string warm_cfg = dir + "hzd_init_warm.yaml";
+  std::ofstream(warm_cfg) << "intervals: 4\nbezier_degree: 4\nlbfgs_memory: 6\nmax_iterations: 1500\nprint_progress: false\n"
+                             "warm_mu_strategy: monotone\nwarm_mu_init: 1.0e-6\n";
+  const std::string merged = dir + "hzd_init_merged.yaml";
+  std::filesystem::remove(merged);
+  EXPECT_EQ(runCli("library --vx 0.21 --config '" + warm_cfg + "' --init '" + lib + "' --out '" + merged + "' --json", &json), 0);
+  j = nlohmann::json::parse(json);
+  std::fprintf(stderr, "[library --init, 0.21 m/s] %s\n", j.at("gaits").dump().c_str());
+  ASSERT_EQ(j.at("gaits").size(), 1u);
+  EXPECT_EQ(j.at("gaits").at(0).at("warm_from"), 0.2);
+  EXPECT_EQ(j.at("gaits").at(0).at("retried_cold"), false);
+  const GaitLibrary after = loadGaitLibrary(merged);
+  ASSERT_EQ(after.gaits.size(), before.gaits.size() + 1);
+  size_t old = 0;
+  for (const Gait& g : after.gaits) {
+    if (std::abs(g.vx - 0.21) < 1e-9) {
+      EXPECT_LE(g.solver.constraint_violation, 1e-6);
+      continue;
+    }
+    const Gait& b = before.gaits.at(old++);
+    EXPECT_EQ(g.vx, b.vx);
+    EXPECT_EQ(g.q, b.q);
+    EXPECT_EQ(g.torque, b.torque);
+    EXPECT_EQ(g.outputs.at(4).coeffs, b.outputs.at(4).coeffs);
+    EXPECT_EQ(g.solver.cost, b.solver.cost);
+  }
+  EXPECT_EQ(fileBytes(lib), original);  // --init itself untouched
+  std::filesystem::remove(merged);
+  std::filesystem::remove(lib);
+}
+
 }  // namespace
 }  // namespace hzdhlip::hzd
 
@@ -308,7 +455,8 @@ namespace hzdhlip::hzd {
 namespace {
 
 // The bundled library (data/gaits/adam_library.yaml, built by `hzdhlip library`): it covers
-// -0.3 .. 0.5 m/s in steps of 0.1, and every gait's pre-impact COM is its H-LIP state.
+// -0.3 .. 0.5 m/s in steps of 0.1 (at least; docs/hzd.md), and every gait's pre-impact COM
+// is its H-LIP state.
 TEST(HzdBundledLibrary, CoversTheSpeedsAndMatchesTheHlipStates) {
   const auto file = dataDir() / "gaits" / "adam_library.yaml";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not built yet";

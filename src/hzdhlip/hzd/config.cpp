@@ -79,6 +79,10 @@ void HzdConfig::validate(const std::string& where) const {
   }
   requirePositive(where, "max_seconds", max_seconds);
   if (linear_solver.empty()) throw InputError(where + ": key 'linear_solver': empty");
+  if (warm_mu_strategy != "adaptive" && warm_mu_strategy != "monotone") {
+    throw InputError(where + ": key 'warm_mu_strategy': expected 'adaptive' or 'monotone', got '" + warm_mu_strategy +
+                     "'");
+  }
 }
 
 HzdConfig loadHzdConfig(const std::filesystem::path& file) {
@@ -128,6 +132,7 @@ HzdConfig loadHzdConfig(const std::filesystem::path& file) {
   dbl("max_violation", c.max_violation);
   integer("lbfgs_memory", c.lbfgs_memory);
   dbl("warm_mu_init", c.warm_mu_init);
+  readers["warm_mu_strategy"] = [&c](const YAML::Node& n) { c.warm_mu_strategy = n.as<std::string>(); };
   integer("print_level", c.print_level);
   readers["print_progress"] = [&c](const YAML::Node& n) { c.print_progress = n.as<bool>(); };
   readers["linear_solver"] = [&c](const YAML::Node& n) { c.linear_solver = n.as<std::string>(); };

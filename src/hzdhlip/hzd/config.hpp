@@ -50,6 +50,9 @@ struct HzdConfig {
   double constraint_tolerance = 1e-8;   // IPOPT constr_viol_tol (unscaled, absolute)
   double max_violation = 1e-6;          // a solve counts as solved only below this violation
   double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour or --init)
+  // IPOPT mu_strategy for warm starts: "adaptive" (as cold starts) or "monotone". With
+  // "monotone" and a small warm_mu_init (1e-6) a start at or near a solution stays there.
+  std::string warm_mu_strategy = "adaptive";
   int lbfgs_memory = 20;                // limited_memory_max_history
   int print_level = 0;                  // IPOPT's own print level (0: ours only), to stderr
   bool print_progress = true;           // one line per iteration on stderr

@@ -217,19 +217,32 @@ Eigen::VectorXd kinematicGuess(const GaitProblem& p) {
   return x;
 }
 
-Eigen::VectorXd guessFromGait(const GaitProblem& p, const Gait& g) {
+void checkInitGait(const GaitProblem& p, const Gait& g) {
   const Biped& b = p.biped();
-  const VariableLayout& L = p.layout();
-  const int n = b.n(), nu = b.nu(), K = L.nodes();
+  const int n = b.n(), nu = b.nu();
+  if (g.coordinates != b.model.coordinate_names) {
+    throw InputError("initial gait: its coordinates differ from the model's (gait for model '" + g.model +
+                     "', " + std::to_string(g.coordinates.size()) + " coordinates; model '" + b.name + "', " +
+                     std::to_string(n) + " coordinates)");
+  }
+  if (g.actuators != b.model.actuator_names) {
+    throw InputError("initial gait: its actuators differ from the model's (gait for model '" + g.model + "', " +
+                     std::to_string(g.actuators.size()) + " actuators; model '" + b.name + "', " +
+                     std::to_string(nu) + " actuators)");
+  }
   if (g.q.cols() != n || g.qd.cols() != n || g.torque.cols() != nu || g.time.size() < 2 ||
       g.q.rows() != g.time.size() || g.qd.rows() != g.time.size() || g.torque.rows() != g.time.size()) {
     throw InputError("initial gait: expected node trajectories time, q (" + std::to_string(n) + " columns), qd, torque (" +
                      std::to_string(nu) + " columns) with one row per node, got q " + std::to_string(g.q.rows()) +
                      " x " + std::to_string(g.q.cols()));
   }
-  if (g.coordinates != b.model.coordinate_names) {
-    throw InputError("initial gait: its coordinates differ from the model's (model '" + g.model + "' vs '" + b.name + "')");
-  }
+}
+
+Eigen::VectorXd guessFromGait(const GaitProblem& p, const Gait& g) {
+  checkInitGait(p, g);
+  const Biped& b = p.biped();
+  const VariableLayout& L = p.layout();
+  const int n = b.n(), nu = b.nu(), K = L.nodes();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(L.size());
   // Linear interpolation of the node trajectories at τ_k (the gait's own τ = t / its period).
   const int G = static_cast<int>(g.time.size());

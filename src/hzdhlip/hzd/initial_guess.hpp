@@ -25,6 +25,12 @@ namespace hzdhlip::hzd {
 Eigen::VectorXd kinematicGuess(const GaitProblem& problem);
 Eigen::VectorXd guessFromGait(const GaitProblem& problem, const Gait& gait);
 
+// Whether a gait can serve as guessFromGait's initial guess: node trajectories time, q, qd,
+// torque with one row per node (at least 2), and the problem model's coordinates and
+// actuators, in order. Throws InputError saying what differs (without a file name: the
+// caller knows the file).
+void checkInitGait(const GaitProblem& problem, const Gait& gait);
+
 // Which parts completeGuess recomputes.
 struct CompleteOptions {
   bool torques = true;   // u, λ from the dynamics

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "hzdhlip/hzd/initial_guess.hpp"
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::hzd {
@@ -23,6 +24,12 @@ double parseNumber(const std::string& s, const std::string& text) {
     throw InputError("speed range '" + text + "': '" + s + "' is not a number (expected MIN:STEP:MAX)");
   }
   return v;
+}
+
+std::string numberText(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
 }
 
 }  // namespace
@@ -83,6 +90,7 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
     const Eigen::VectorXd* warm = nullptr;
     if (st.neighbour >= 0 && solved.count(st.neighbour)) {
       warm = &solved.at(st.neighbour);
+      e.warm_vx = speeds[st.neighbour];
     } else {
       double best = 1e300;
       for (const auto& [i, x] : solved) {
@@ -90,6 +98,7 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
         if (d < best) {
           best = d;
           warm = &x;
+          e.warm_vx = speeds[i];
         }
       }
     }
@@ -118,6 +127,141 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
   for (const auto& [i, g] : gaits) by_speed.push_back({speeds[i], i});
   std::sort(by_speed.begin(), by_speed.end());
   for (const auto& [v, i] : by_speed) r.library.gaits.push_back(gaits.at(i));
+  std::sort(r.failed.begin(), r.failed.end());
+  return r;
+}
+
+void checkLibraryCompatible(const GaitProblem& p, const GaitLibrary& existing) {
+  const Biped& b = p.biped();
+  const VariableLayout& L = p.layout();
+  const HzdConfig& c = p.config();
+  if (existing.gaits.empty()) throw InputError("the library has no gaits");
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); };
+  for (size_t i = 0; i < existing.gaits.size(); ++i) {
+    const Gait& g = existing.gaits[i];
+    const std::string where = "gaits[" + std::to_string(i) + "] (vx = " + numberText(g.vx) + "): ";
+    try {
+      checkInitGait(p, g);
+    } catch (const InputError& e) {
+      throw InputError(where + e.what());
+    }
+    auto fail = [&](const std::string& what, const std::string& got, const std::string& want) {
+      throw InputError(where + what + " " + got + ", but the optimiser's is " + want +
+                       " (use the model and --config the library was built with)");
+    };
+    if (g.model != b.name) fail("model", "'" + g.model + "'", "'" + b.name + "'");
+    if (g.time.size() != L.nodes()) {
+      fail("node count", std::to_string(g.time.size()), std::to_string(L.nodes()) + " (intervals " +
+                                                            std::to_string(L.intervals) + ")");
+    }
+    bool outputs_match = g.outputs.size() == b.output_names.size();
+    for (size_t o = 0; outputs_match && o < g.outputs.size(); ++o) {
+      outputs_match = g.outputs[o].name == b.output_names[o] && static_cast<int>(g.outputs[o].coeffs.size()) == L.coeffs();
+    }
+    if (!outputs_match) {
+      const int degree = g.outputs.empty() ? -1 : static_cast<int>(g.outputs.front().coeffs.size()) - 1;
+      fail("outputs (names, degree)", std::to_string(g.outputs.size()) + " of degree " + std::to_string(degree),
+           std::to_string(b.output_names.size()) + " of degree " + std::to_string(L.degree));
+    }
+    if (!same(g.period, L.period)) fail("period", numberText(g.period), numberText(L.period));
+    if (!same(g.step_width, c.step_width)) fail("step_width", numberText(g.step_width), numberText(c.step_width));
+    if (!same(g.z0, c.z0)) fail("z0", numberText(g.z0), numberText(c.z0));
+    if (!same(g.vy, c.vy)) fail("vy", numberText(g.vy), numberText(c.vy));
+  }
+}
+
+LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const GaitLibrary& existing,
+                            const std::vector<double>& speeds, const LibraryProgress& progress,
+                            const IterationCallback& iteration) {
+  LibraryResult r;
+  r.library.model = existing.model;
+  // The speeds to solve: those not in the library yet (distinct).
+  std::vector<double> todo;
+  for (double v : speeds) {
+    bool present = false;
+    for (const Gait& g : existing.gaits) present = present || std::abs(g.vx - v) <= 1e-9;
+    if (present) {
+      if (std::find(r.kept.begin(), r.kept.end(), v) == r.kept.end()) r.kept.push_back(v);
+    } else if (std::find(todo.begin(), todo.end(), v) == todo.end()) {
+      todo.push_back(v);
+    }
+  }
+  std::sort(r.kept.begin(), r.kept.end());
+  // Problems are built and the library checked up front: a bad request fails before any solve.
+  std::vector<std::unique_ptr<GaitProblem>> problems(todo.size());
+  for (size_t i = 0; i < todo.size(); ++i) problems[i] = std::make_unique<GaitProblem>(biped, config, todo[i]);
+  if (!problems.empty()) {
+    checkLibraryCompatible(*problems.front(), existing);
+  } else {
+    checkLibraryCompatible(GaitProblem(biped, config, existing.gaits.front().vx), existing);
+  }
+
+  struct Solved {
+    double vx;
+    Eigen::VectorXd x;
+    Gait gait;
+  };
+  std::vector<Solved> solved;
+  std::vector<bool> done(todo.size(), false);
+  const int total = static_cast<int>(todo.size());
+  for (int position = 0; position < total; ++position) {
+    // The unsolved speed nearest to an available gait, and that gait.
+    int pick = -1, from_existing = -1, from_solved = -1;
+    double best = 1e300;
+    auto better = [&](double d, double v, double w_vx, int cur_pick, double cur_w_vx) {
+      if (cur_pick < 0) return true;
+      const double cur_v = todo[cur_pick];
+      if (d < best - 1e-12) return true;
+      if (d > best + 1e-12) return false;
+      if ((v > 0) != (cur_v > 0)) return v > 0;                              // positive side first
+      if (std::abs(v) != std::abs(cur_v)) return std::abs(v) < std::abs(cur_v);
+      return std::abs(w_vx) < std::abs(cur_w_vx);                           // then the gait nearer 0
+    };
+    double pick_w_vx = 0;
+    for (int i = 0; i < total; ++i) {
+      if (done[i]) continue;
+      for (size_t j = 0; j < existing.gaits.size(); ++j) {
+        const double w = existing.gaits[j].vx, d = std::abs(todo[i] - w);
+        if (better(d, todo[i], w, pick, pick_w_vx)) {
+          best = d, pick = i, from_existing = static_cast<int>(j), from_solved = -1, pick_w_vx = w;
+        }
+      }
+      for (size_t j = 0; j < solved.size(); ++j) {
+        const double w = solved[j].vx, d = std::abs(todo[i] - w);
+        if (better(d, todo[i], w, pick, pick_w_vx)) {
+          best = d, pick = i, from_existing = -1, from_solved = static_cast<int>(j), pick_w_vx = w;
+        }
+      }
+    }
+    done[pick] = true;
+    const GaitProblem& p = *problems[pick];
+    LibraryEntry e;
+    e.vx = todo[pick];
+    e.warm_started = true;
+    e.warm_vx = pick_w_vx;
+    if (progress) progress(position, total, e, false);
+    SolveOptions so;
+    so.progress = iteration;
+    if (from_solved >= 0) so.warm_start = &solved[from_solved].x;
+    if (from_existing >= 0) so.init_gait = &existing.gaits[from_existing];
+    e.solution = solveGait(p, so);
+    if (!e.solution.success) {
+      e.retried_cold = true;
+      so.warm_start = nullptr;
+      so.init_gait = nullptr;
+      e.solution = solveGait(p, so);
+    }
+    if (e.solution.success) {
+      solved.push_back({e.vx, e.solution.x, toGait(p, e.solution)});
+    } else {
+      r.failed.push_back(e.vx);
+    }
+    if (progress) progress(position + 1, total, e, true);
+    r.entries.push_back(std::move(e));
+  }
+  r.library.gaits = existing.gaits;
+  for (const Solved& s : solved) r.library.gaits.push_back(s.gait);
+  std::sort(r.library.gaits.begin(), r.library.gaits.end(), [](const Gait& a, const Gait& b) { return a.vx < b.vx; });
   std::sort(r.failed.begin(), r.failed.end());
   return r;
 }

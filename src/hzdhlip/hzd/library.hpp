@@ -29,6 +29,7 @@ struct LibraryEntry {
   double vx = 0;
   GaitSolution solution;
   bool warm_started = false;
+  double warm_vx = 0;         // the speed of the gait it was warm-started from (when warm_started)
   bool retried_cold = false;  // the warm start failed and a cold start was tried
 };
 
@@ -36,6 +37,7 @@ struct LibraryResult {
   GaitLibrary library;               // the solved gaits, sorted by vx
   std::vector<LibraryEntry> entries;  // in solving order
   std::vector<double> failed;        // speeds that did not solve
+  std::vector<double> kept;          // extendLibrary: requested speeds already in the library (not solved)
   bool success() const { return failed.empty(); }
 };
 
@@ -47,5 +49,23 @@ using LibraryProgress = std::function<void(int position, int total, const Librar
 // warm-started from the nearest solved speed, or cold. `iteration` is passed to each solve.
 LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const std::vector<double>& speeds,
                            const LibraryProgress& progress = {}, const IterationCallback& iteration = {});
+
+// Whether the gaits of `existing` can warm-start `problem` and share one library with its
+// solutions: each gait passes checkInitGait and has the problem's model name, node count,
+// output names and Bézier degree, period, step width, z0 and vy. Throws InputError naming
+// the gait ("gaits[3] (vx = 0.2): ...") and what differs.
+void checkLibraryCompatible(const GaitProblem& problem, const GaitLibrary& existing);
+
+// Extends an existing library (e.g. the bundled one) by further speeds. The gaits of
+// `existing` are kept as they are; a requested speed already in it (within 1e-9) is not
+// solved again (listed in `kept`). The new speeds are solved nearest-first: each time the
+// unsolved speed nearest to an available gait (existing or newly solved; ties: the positive
+// speed, then the smaller |vx|), warm-started from that gait (a newly solved one through its
+// full decision vector, an existing one through guessFromGait), retried cold once on failure.
+// `library` holds the existing and the new gaits sorted by vx, `entries` the new solves.
+// Throws InputError (before any solve) when checkLibraryCompatible fails.
+LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const GaitLibrary& existing,
+                            const std::vector<double>& speeds, const LibraryProgress& progress = {},
+                            const IterationCallback& iteration = {});
 
 }  // namespace hzdhlip::hzd

@@ -105,6 +105,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
     // A primal warm start near the solution: a small barrier parameter and a small push
     // off the bounds keep IPOPT from walking away from it first.
     opt.SetNumericValue("mu_init", c.warm_mu_init);
+    opt.SetStringValue("mu_strategy", c.warm_mu_strategy);
     opt.SetNumericValue("bound_push", 1e-6);
     opt.SetNumericValue("bound_frac", 1e-6);
     opt.SetNumericValue("slack_bound_push", 1e-6);
