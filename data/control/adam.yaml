@@ -1,8 +1,12 @@
 # Controller settings for ADAM (keys: docs/controller.md). Same values as the built-in
-# defaults (defaultControllerConfig()). Tuned in MuJoCo with the synthetic library.
+# defaults (defaultControllerConfig()). Tuned in MuJoCo on the HZD library
+# data/gaits/adam_library.yaml (docs/controller.md, "Tuning").
 gain: deadbeat
 step_filter_time: 0.01
-step_integral_gain: 0.0   # 0.1 removes the in-place v_x bias; off: no push benefit (docs)
+step_integral_gain: 0.1   # sagittal integral action on the pre-impact v_x error
+step_integral_gain_y: 0.3 # frontal integral action on the pre-impact outward COM offset
+step_time_adaptation: 0.3 # the H-LIP's step time follows the measured touchdown phase
+swing_z_end_offset: -0.004  # swing_z lowered in proportion to the phase (-4 mm at the end)
 step_x_max: 0.25
 step_y_min: 0.03
 step_y_max: 0.45

@@ -1,7 +1,7 @@
 # Lateral push while walking in place: 60 N to the left on the torso for 0.1 s at
-# t = 5.2 s (mid-step, right stance), the paper's push-recovery experiment (recovered within
-# 4 steps). This phase is one of the few that meets 4 steps: it is NOT evidence of robust
-# recovery. The phase x direction sweep is data/sweeps/push_lateral.yaml; the table is in
+# t = 5.2 s (late in a right stance), the paper's push-recovery experiment (recovered within
+# 4 steps there). The bundled controller recovers it in 5 steps; over 12 phases and both
+# directions it takes 5-18 steps and never falls. The phase x direction sweep is data/sweeps/push_lateral.yaml; the table is in
 # docs/controller.md ("Push recovery").
 duration: 10.0
 command:

@@ -2,6 +2,15 @@
 // issue's figures. Short runs (10 s simulated each).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
@@ -18,13 +27,58 @@ SimResult run(const std::string& scenario) {
   return simulate(setup(), loadScenario(dataDir() / "scenarios" / scenario));
 }
 
+// The pre-impact COM state (relative to the stance foot) and the H-LIP orbit the controller
+// regulated it to, at every impact from t_min on, read back from the CSV log.
+struct ImpactErrors {
+  int impacts = 0;
+  double p = 0, v = 0;  // largest |error| over both planes [m], [m/s]
+};
+ImpactErrors impactErrors(const std::filesystem::path& csv, double t_min) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, size_t> col;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    for (size_t i = 0; std::getline(ss, name, ','); ++i) col[name] = i;
+  }
+  ImpactErrors e;
+  std::vector<std::string> prev, row;
+  while (std::getline(in, line)) {
+    row.clear();
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) row.push_back(f);
+    auto num = [&](const std::vector<std::string>& r, const char* k) { return std::stod(r.at(col.at(k))); };
+    if (!prev.empty() && row.at(col.at("steps")) != prev.at(col.at("steps")) && num(prev, "t") >= t_min) {
+      ++e.impacts;
+      e.p = std::max({e.p, std::abs(num(prev, "com_x") - num(prev, "nom_p_x")), std::abs(num(prev, "com_y") - num(prev, "nom_p_y"))});
+      e.v = std::max({e.v, std::abs(num(prev, "com_vx") - num(prev, "nom_v_x")), std::abs(num(prev, "com_vy") - num(prev, "nom_v_y"))});
+    }
+    std::swap(prev, row);
+  }
+  return e;
+}
+
 TEST(SimClosedLoop, WalksInPlace) {
-  const SimResult r = run("walk_in_place.yaml");
+  const auto csv = std::filesystem::temp_directory_path() / "hzdhlip_walk_in_place_test.csv";
+  SimOptions opt;
+  opt.log = csv;
+  const SimResult r = simulate(setup(), loadScenario(dataDir() / "scenarios" / "walk_in_place.yaml"), opt);
   EXPECT_FALSE(r.fell) << r.fall_reason;
   EXPECT_NEAR(r.sim_time, 10.0, 1e-6);
-  EXPECT_GE(r.steps, 36);  // T_S = 0.25 s: about 40 steps
-  EXPECT_LE(r.vx_rmse, 0.1);
-  EXPECT_LE(r.vy_rmse, 0.1);
+  EXPECT_GE(r.steps, 40);  // lands every ~0.22 s (T_S = 0.25 s, touchdown at tau ~ 0.89)
+  EXPECT_LE(r.vx_rmse, 0.02);  // measured 0.002
+  EXPECT_LE(r.vy_rmse, 0.08);  // measured 0.045 (the P2 sway averaged over one period)
+  // In steady state every impact is on the H-LIP orbit within the push-recovery thresholds
+  // (0.02 m, 0.1 m/s; measured 0.015 m, 0.033 m/s). Before step-time adaptation the orbit
+  // settled 0.02 m / 0.07 m/s narrower than nominal.
+  const ImpactErrors e = impactErrors(csv, 3.0);
+  std::filesystem::remove(csv);
+  EXPECT_GE(e.impacts, 25);
+  EXPECT_LT(e.p, 0.02);
+  EXPECT_LT(e.v, 0.1);
 }
 
 TEST(SimClosedLoop, WalksForwardAt0p5) {
@@ -35,16 +89,13 @@ TEST(SimClosedLoop, WalksForwardAt0p5) {
 }
 
 // Lateral pushes (60 N, 0.1 s, walking in place) at four phases spread over one step
-// (T_S = 0.25 s; a left touchdown at t = 5.09 s), in both directions. The paper's figure
-// (recovered within 4 steps) is NOT reached at every phase: these assertions are the
-// honest figures of the bundled controller (data/sweeps/push_lateral.yaml, 12 phases, has
-// the full table; docs/controller.md "Push recovery"). A push away from the stance foot is
-// recovered, but in 9-12 steps (the torso yaws ~0.13 rad and a coupled period-2 oscillation
-// keeps the pre-impact error above 0.02 m / 0.1 m/s for ~2 s); a push toward the stance foot
-// early in the stance needs a crossing step and may fall.
+// (a right touchdown at t = 5.12 s), in both directions. The paper's figure (recovered
+// within 4 steps) is NOT reached: these assertions are the honest figures of the bundled
+// controller (measured 5, 10, 10, 6 steps for +y and 7, 13, 14, 10 for -y;
+// data/sweeps/push_lateral.yaml, 12 phases, has the full table; docs/controller.md
+// "Push recovery").
 TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
   const double times[4] = {5.0, 5.063, 5.125, 5.188};
-  int survived_toward = 0;
   for (const double fy : {60.0, -60.0}) {
     for (const double t : times) {
       Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
@@ -54,16 +105,11 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
       const SimResult r = simulate(setup(), sc);
       ASSERT_EQ(r.pushes.size(), 1u);
       const std::string what = "push fy = " + std::to_string(fy) + " N at t = " + std::to_string(t) + " s";
-      if (fy > 0) {
-        EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
-        EXPECT_TRUE(r.pushes[0].recovered) << what;
-        EXPECT_LE(r.pushes[0].recovery_steps, 14) << what << " (the paper's figure is 4: not reached)";
-      } else if (!r.fell) {
-        ++survived_toward;
-      }
+      EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
+      EXPECT_TRUE(r.pushes[0].recovered) << what;
+      EXPECT_LE(r.pushes[0].recovery_steps, 15) << what << " (the paper's figure is 4: not reached)";
     }
   }
-  EXPECT_GE(survived_toward, 3) << "pushes of -60 N survived, of 4";
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ TEST(SimRobustness, CrossesStepsBlind) {
 duration: 12.0
 command: [[0, 0, 0, 0], [2.0, 0.2, 0, 0]]
 terrain: {type: steps, height: 0.02, depth: 0.4, count: 4, start: 0.6}
+controller: {swing_z_clearance: 0.02}   # without it a shin catches a step edge (HZD gaits lift 4 cm)
 )", "steps");
   const SimResult r = simulate(setup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;

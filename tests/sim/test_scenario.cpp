@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "hzdhlip/control/controller_config.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
@@ -55,6 +56,20 @@ TEST(SimScenario, ErrorsNameTheKey) {
   EXPECT_NE(errorOf("duration: 1\nsensors: {imu_rate: -5}\n").find("sensors.imu_rate"), std::string::npos);
   EXPECT_NE(errorOf("duration: 1\nseed: 1.5\n").find("'seed'"), std::string::npos);
   EXPECT_NE(errorOf("command: [[0, 0, 0, 0]]\n").find("duration"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing_z_clearence: 0.02}\n").find("'swing_z_clearence'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing_z_clearance: -0.02}\n").find("swing_z_clearance"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncontroller: 3\n").find("'controller'"), std::string::npos);
+}
+
+TEST(SimScenario, ControllerOverridesApplyOverTheLoadedSettings) {
+  const Scenario s = parseScenario("duration: 1\ncontroller: {swing_z_clearance: 0.02, min_phase: 0.6}\n", "s.yaml");
+  control::ControllerConfig base = control::defaultControllerConfig();
+  base.step_x_max = 0.2;  // a setting the scenario does not touch stays as loaded
+  const control::ControllerConfig c = control::applyControllerConfig(s.controller_overrides, base, "s.yaml");
+  EXPECT_EQ(c.swing_z_clearance, 0.02);
+  EXPECT_EQ(c.min_phase, 0.6);
+  EXPECT_EQ(c.step_x_max, 0.2);
+  EXPECT_EQ(c.max_phase, base.max_phase);
 }
 
 TEST(SimScenario, BundledScenariosLoad) {

@@ -1,5 +1,7 @@
 # ADAM for hzdhlip: what the MuJoCo model does not say. Keys: docs/robot-config.md.
 model: scene.xml
+library: ../../gaits/adam_library.yaml      # the default HZD gait library (hzdhlip library)
+controller: ../../control/adam.yaml         # the default controller settings
 torso_body: torso
 feet:
   left: {site: left_foot, geom: left_foot_contact}

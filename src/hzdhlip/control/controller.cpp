@@ -95,7 +95,7 @@ struct Controller::Impl {
   Eigen::Vector2d swing_start = Eigen::Vector2d::Zero();  // swing foot at step start, heading frame
   double stance_yaw_td = 0;      // stance hip yaw measured at touchdown
   double heading_td = 0;         // heading at touchdown
-  Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offset (x only, y stays 0)
+  Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offsets (x; y in left-stance sign, mirrored)
 
   Impl(const dyn::Model& m, const RobotConfig& r, const GaitLibrary& l, const ControllerConfig& c)
       : model(m), robot(r), lib(l), cfg(c), data(m) {}
@@ -105,7 +105,7 @@ struct Controller::Impl {
   double out(int k, double tau) const { return bezier(coeffs[k], tau); }
   double outDot(int k, double tau) const { return bezierDerivative(coeffs[k], tau, 1); }
   void safe(const RobotState& s, Eigen::Ref<Eigen::VectorXd> torque);
-  void touchdown(double t, const Eigen::Vector3d& new_stance_pos, const Eigen::Vector3d& old_stance_pos,
+  void touchdown(double t, double tau, bool by_contact, const Eigen::Vector3d& new_stance_pos, const Eigen::Vector3d& old_stance_pos,
                  const Eigen::VectorXd& q);
 };
 
@@ -283,7 +283,7 @@ void Controller::Impl::safe(const RobotState& s, Eigen::Ref<Eigen::VectorXd> tor
   }
 }
 
-void Controller::Impl::touchdown(double t, const Eigen::Vector3d& new_stance_pos,
+void Controller::Impl::touchdown(double t, double tau, bool by_contact, const Eigen::Vector3d& new_stance_pos,
                                  const Eigen::Vector3d& old_stance_pos, const Eigen::VectorXd& q) {
   // The state just before this impact, for the metrics.
   st.impact_p = st.com_rel;
@@ -296,6 +296,20 @@ void Controller::Impl::touchdown(double t, const Eigen::Vector3d& new_stance_pos
     const double emax = cfg.step_integral_error_max, bmax = cfg.step_integral_max;
     const double ev = std::clamp(st.impact_v.x() - st.impact_nominal_v.x(), -emax, emax);
     step_bias.x() = std::clamp(step_bias.x() + cfg.step_integral_gain * ev, -bmax, bmax);
+  }
+  if (cfg.step_integral_gain_y > 0) {
+    // Frontal: the outward pre-impact COM offset (mirrored: +y of the foot in right stance)
+    // against the orbit's; a too narrow sway widens the steps.
+    const double mir = st.stance == Side::Right ? -1.0 : 1.0;
+    const double emax = cfg.step_integral_error_max_y, bmax = cfg.step_integral_max_y;
+    const double ep = std::clamp(mir * (st.impact_p.y() - st.impact_nominal_p.y()), -emax, emax);
+    step_bias.y() = std::clamp(step_bias.y() - cfg.step_integral_gain_y * ep, -bmax, bmax);
+  }
+  // Step-time adaptation: learn the phase at which the foot lands (not from the first step,
+  // which starts from standing, nor from a time-fallback switch).
+  if (cfg.step_time_adaptation > 0 && by_contact && st.steps > 0) {
+    st.touchdown_phase += cfg.step_time_adaptation * (tau - st.touchdown_phase);
+    st.touchdown_phase = std::clamp(st.touchdown_phase, cfg.min_phase, cfg.max_phase);
   }
   st.stance = other(st.stance);
   st.steps += 1;
@@ -412,7 +426,7 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
                                        : (p_sw.z() - p_st.z() < I.cfg.touchdown_height &&
                                           dyn::frameVelocity(I.data, *I.foot[1 - sti]).z() <= 0.0);
   if ((tau >= I.cfg.min_phase && contact) || tau >= I.cfg.max_phase) {
-    I.touchdown(s.t, p_sw, p_st, s.q);
+    I.touchdown(s.t, tau, tau >= I.cfg.min_phase && contact, p_sw, p_st, s.q);
     std::swap(p_st, p_sw);
     tau = 0.0;
   }
@@ -430,11 +444,15 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   st.swing_foot.z() = p_sw.z() - p_st.z();
 
   // H-LIP regulators: P1 sagittal at the gait's vx, P2 frontal at the commanded vy.
+  // With step-time adaptation the H-LIP's step time is when the foot is expected to land.
+  const double Th = T * st.touchdown_phase;
+  st.hlip_period = Th;
   HlipParams hp;
   hp.z0 = z0;
-  hp.t_ssp = T;
+  hp.t_ssp = Th;
   const Hlip hl(hp);
-  const double t_rem = T - (s.t - st.t_step_start);
+  if (I.cfg.step_time_adaptation > 0 && I.cfg.gain == "deadbeat") K = hl.deadbeatGain();
+  const double t_rem = Th - (s.t - st.t_step_start);
   const HlipOrbitState p1 = hl.orbitP1(st.gait_vx);
   const HlipP2Orbit p2 = hl.orbitP2(cmd.vy, width);
   const HlipOrbitState& py = right ? p2.right : p2.left;
@@ -465,13 +483,21 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const double tc = std::clamp(tau, 0.0, 1.0);
   // The horizontal swing runs on a faster phase that ends at swing_xy_end_phase, so that a
   // slightly early touchdown still lands on the step.
-  const double txy = std::clamp(tau / I.cfg.swing_xy_end_phase, 0.0, 1.0);
-  const double txy_rate = tau < I.cfg.swing_xy_end_phase ? 1.0 / I.cfg.swing_xy_end_phase : 0.0;
+  const double xy_end = I.cfg.step_time_adaptation > 0 ? std::min(I.cfg.swing_xy_end_phase, st.touchdown_phase)
+                                                       : I.cfg.swing_xy_end_phase;
+  const double txy = std::clamp(tau / xy_end, 0.0, 1.0);
+  const double txy_rate = tau < xy_end ? 1.0 / xy_end : 0.0;
   // (Mirrored coefficients are −b_y, which leaves b̄_y = b_y / b_y(0) unchanged.)
   const SwingRef sx = swingXReference(I.coeffs[kSwingX], txy, I.swing_start.x(), st.step.x());
   const SwingRef sy = swingYReference(I.coeffs[kSwingY], txy, I.swing_start.y(), st.step.y());
-  const double sz = I.out(kSwingZ, tc) + I.cfg.swing_z_offset;
-  const double sz_d = I.outDot(kSwingZ, tc) / T;
+  // Height: the gait's swing_z, plus a constant offset, a ramp in τ, and an extra clearance
+  // bump 16 τ² (1 − τ)² (height swing_z_clearance at τ = 1/2, flat at both ends).
+  const double bump = 16.0 * tc * tc * (1 - tc) * (1 - tc);
+  const double bump_d = tau < 1.0 ? 32.0 * tc * (1 - tc) * (1 - 2 * tc) : 0.0;
+  const double sz = I.out(kSwingZ, tc) + I.cfg.swing_z_offset + I.cfg.swing_z_end_offset * tc +
+                    I.cfg.swing_z_clearance * bump;
+  const double sz_d = (I.outDot(kSwingZ, tc) + (tau < 1.0 ? I.cfg.swing_z_end_offset : 0.0) +
+                       I.cfg.swing_z_clearance * bump_d) / T;
   st.swing_target = {sx.p, sy.p, sz};
 
   // IK targets (world): stance foot pinned where it is, COM x/y where it is.

@@ -48,6 +48,9 @@ void ControllerConfig::validate() const {
   require(step_integral_gain >= 0, "step_integral_gain", "a number >= 0", step_integral_gain);
   require(step_integral_error_max >= 0, "step_integral_error_max", "a number >= 0", step_integral_error_max);
   require(step_integral_max >= 0, "step_integral_max", "a number >= 0", step_integral_max);
+  require(step_integral_gain_y >= 0, "step_integral_gain_y", "a number >= 0", step_integral_gain_y);
+  require(step_integral_error_max_y >= 0, "step_integral_error_max_y", "a number >= 0", step_integral_error_max_y);
+  require(step_integral_max_y >= 0, "step_integral_max_y", "a number >= 0", step_integral_max_y);
   require(step_y_max > step_y_min, "step_y_max", "a number > step_y_min", step_y_max);
   require(stance_yaw_feedback >= 0 && stance_yaw_feedback <= 1, "stance_yaw_feedback", "a number in [0, 1]", stance_yaw_feedback);
   require(swing_yaw_feedback >= 0 && swing_yaw_feedback <= 1, "swing_yaw_feedback", "a number in [0, 1]", swing_yaw_feedback);
@@ -55,6 +58,9 @@ void ControllerConfig::validate() const {
   require(swing_xy_end_phase > 0 && swing_xy_end_phase <= 1, "swing_xy_end_phase", "a number in (0, 1]", swing_xy_end_phase);
   require(min_phase > 0 && min_phase < 1, "min_phase", "a number in (0, 1)", min_phase);
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
+  require(swing_z_clearance >= 0, "swing_z_clearance", "a number >= 0", swing_z_clearance);
+  require(step_time_adaptation >= 0 && step_time_adaptation <= 1, "step_time_adaptation", "a number in [0, 1]",
+          step_time_adaptation);
   require(touchdown_height >= 0, "touchdown_height", "a number >= 0", touchdown_height);
   require(ik_iterations >= 1 && ik_iterations <= 50, "ik_iterations", "an integer in 1..50", ik_iterations);
   require(ik_damping >= 0, "ik_damping", "a number >= 0", ik_damping);
@@ -78,6 +84,10 @@ ControllerConfig defaultControllerConfig() {
   c.step_y_min = 0.03;
   c.step_y_max = 0.45;
   c.arm_yaw_gain = 3.0;
+  c.step_time_adaptation = 0.3;
+  c.swing_z_end_offset = -0.004;
+  c.step_integral_gain = 0.1;
+  c.step_integral_gain_y = 0.3;
   return c;
 }
 
@@ -91,7 +101,23 @@ ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
   } catch (const YAML::Exception& e) {
     throw InputError(f + ": " + e.what());
   }
-  ControllerConfig c = defaultControllerConfig();
+  return applyControllerConfig(root, defaultControllerConfig(), f);
+}
+
+ControllerConfig applyControllerConfig(const std::string& yaml, const ControllerConfig& base,
+                                       const std::string& context) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(context + ": " + e.what());
+  }
+  return applyControllerConfig(root, base, context);
+}
+
+ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerConfig& base,
+                                       const std::string& f) {
+  ControllerConfig c = base;
   if (root.IsNull()) return c;
   if (!root.IsMap()) throw InputError(f + ": expected a mapping at the top level");
   auto key = [&](const std::string& k) { return f + ": key '" + k + "'"; };
@@ -124,6 +150,9 @@ ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
       else if (k == "step_integral_gain") c.step_integral_gain = dbl(v, k);
       else if (k == "step_integral_error_max") c.step_integral_error_max = dbl(v, k);
       else if (k == "step_integral_max") c.step_integral_max = dbl(v, k);
+      else if (k == "step_integral_gain_y") c.step_integral_gain_y = dbl(v, k);
+      else if (k == "step_integral_error_max_y") c.step_integral_error_max_y = dbl(v, k);
+      else if (k == "step_integral_max_y") c.step_integral_max_y = dbl(v, k);
       else if (k == "com_height_for_hlip") c.com_height_for_hlip = dbl(v, k);
       else if (k == "stance_yaw_feedback") c.stance_yaw_feedback = dbl(v, k);
       else if (k == "swing_yaw_feedback") c.swing_yaw_feedback = dbl(v, k);
@@ -135,6 +164,9 @@ ControllerConfig loadControllerConfig(const std::filesystem::path& file) {
       else if (k == "max_phase") c.max_phase = dbl(v, k);
       else if (k == "touchdown_height") c.touchdown_height = dbl(v, k);
       else if (k == "swing_z_offset") c.swing_z_offset = dbl(v, k);
+      else if (k == "swing_z_end_offset") c.swing_z_end_offset = dbl(v, k);
+      else if (k == "swing_z_clearance") c.swing_z_clearance = dbl(v, k);
+      else if (k == "step_time_adaptation") c.step_time_adaptation = dbl(v, k);
       else if (k == "torso_pitch_offset") c.torso_pitch_offset = dbl(v, k);
       else if (k == "ik_iterations") {
         const double x = dbl(v, k);

@@ -8,6 +8,10 @@
 #include <map>
 #include <string>
 
+namespace YAML {
+class Node;
+}
+
 namespace hzdhlip::control {
 
 struct JointGain {
@@ -34,14 +38,28 @@ struct ControllerConfig {
   double step_integral_gain = 0.0;    // [m per m/s, per step]
   double step_integral_error_max = 0.1;  // [m/s]
   double step_integral_max = 0.03;    // [m]
+  // Frontal integral action: at every touchdown the lateral step offset (mirrored between
+  // the stances) moves the foot outwards by step_integral_gain_y · (nominal − actual)
+  // outward pre-impact COM offset from the stance foot, the error clipped to ±step_integral_error_max_y and the
+  // offset to ±step_integral_max_y. It removes a steady width bias of the P2 orbit (0: off).
+  double step_integral_gain_y = 0.0;      // [m per m, per step]
+  double step_integral_error_max_y = 0.03;  // [m]
+  double step_integral_max_y = 0.03;      // [m]
   // --- Timing and touchdown --------------------------------------------------------------
   double min_phase = 0.75;            // touchdown accepted only for τ ≥ min_phase
   double max_phase = 1.25;            // time-based fallback: switch stance at τ ≥ max_phase
+  // Step-time adaptation: the H-LIP's T_S is the blended gait's period times a running
+  // estimate of the phase τ at which the swing foot actually lands (updated at every
+  // contact touchdown by this fraction of the difference; 0: off, T_S = the gait's period).
+  // The swing x/y then end at that phase too (or at swing_xy_end_phase, if earlier).
+  double step_time_adaptation = 0.0;  // filter gain per step, in [0, 1]
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]
   // --- Outputs ---------------------------------------------------------------------------
   double swing_xy_end_phase = 1.0;    // swing x/y reach the step at this τ (eqs run on τ / this)
   double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
+  double swing_z_end_offset = 0.0;    // added to swing_z in proportion to τ (the value at τ = 1) [m]
+  double swing_z_clearance = 0.0;     // extra swing height 16 τ² (1 − τ)² · this (peak at τ = ½) [m]
   double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
   // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
   double stance_yaw_feedback = 0.0;   // 0: the stance hip yaw holds its touchdown angle (minus
@@ -79,7 +97,16 @@ ControllerConfig defaultControllerConfig();
 // Keys that are absent keep their defaultControllerConfig() value.
 ControllerConfig loadControllerConfig(const std::filesystem::path& file);
 
+// `base` with the keys of a YAML mapping (text) applied on top, e.g. a scenario's
+// `controller:` overrides; errors name `context` and the key.
+ControllerConfig applyControllerConfig(const std::string& yaml, const ControllerConfig& base,
+                                       const std::string& context);
+
 // The bundled default file.
 std::filesystem::path defaultControllerConfigPath();
+
+// The same with a parsed node (yaml-cpp).
+ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerConfig& base,
+                                       const std::string& context);
 
 }  // namespace hzdhlip::control

@@ -34,9 +34,11 @@ RobotConfig loadRobotConfig(const std::filesystem::path& file) {
   }
   try {
     if (!root.IsMap()) throw InputError(f + ": expected a mapping at the top level");
-    checkKeys(root, {"model", "torso_body", "feet", "mirror", "standing"}, f);
+    checkKeys(root, {"model", "torso_body", "feet", "mirror", "standing", "library", "controller"}, f);
     if (!root["model"]) throw InputError(f + ": missing key 'model'");
     c.model = file.parent_path() / root["model"].as<std::string>();
+    if (root["library"]) c.library = file.parent_path() / root["library"].as<std::string>();
+    if (root["controller"]) c.controller = file.parent_path() / root["controller"].as<std::string>();
     if (root["torso_body"]) c.torso_body = root["torso_body"].as<std::string>();
     if (!root["feet"]) throw InputError(f + ": missing key 'feet'");
     checkKeys(root["feet"], {"left", "right"}, f + ": feet");

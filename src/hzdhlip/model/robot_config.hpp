@@ -25,6 +25,10 @@ struct FootConfig {
 struct RobotConfig {
   std::filesystem::path file;          // where it was read from
   std::filesystem::path model;         // MuJoCo scene (absolute, resolved against `file`)
+  // Optional defaults for this robot, resolved against `file` (empty: not given): the gait
+  // library and the controller settings the tools use when no --library / --controller is given.
+  std::filesystem::path library;
+  std::filesystem::path controller;
   std::string torso_body = "torso";
   FootConfig feet[2];                  // indexed by Side
   // Mirror (left/right relabelling): coordinate "left_X" <-> "right_X"; those whose suffix X

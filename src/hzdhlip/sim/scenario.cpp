@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hzdhlip/control/controller_config.hpp"
 #include "hzdhlip/estimation/sensor_config.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
@@ -145,6 +146,13 @@ Scenario parseScenario(const std::string& text, const std::string& name) {
       s.sensors = est::parseSensorSpec(v, name);
     } else if (k == "mismatch") {
       s.mismatch = parseMismatch(v, name);
+    } else if (k == "controller") {
+      if (!v.IsMap()) r.fail(k, "expected a mapping of controller settings (docs/controller.md)");
+      // Checked here against the defaults, so a bad key fails before any simulation.
+      control::applyControllerConfig(v, control::defaultControllerConfig(), name + ": controller");
+      YAML::Emitter out;
+      out << v;
+      s.controller_overrides = out.c_str();
     } else if (k == "seed") {
       const double x = r.nonNegative(v, k);
       if (x != std::floor(x)) r.fail(k, "expected a non-negative integer, got " + v.Scalar());

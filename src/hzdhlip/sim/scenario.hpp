@@ -39,6 +39,7 @@ struct Scenario {
   std::string estimator = "truth";   // "truth" (ground truth) or "kalman" (simulated sensors + ESKF)
   est::SensorSpec sensors;           // `sensors:` (with estimator: kalman)
   ModelMismatch mismatch;            // `mismatch:` (the simulated robot only)
+  std::string controller_overrides;  // `controller:` settings applied over the loaded ones (YAML text)
   std::uint64_t seed = 0;            // sensor noise; the rough terrain's seed defaults to it
   double control_rate = 1000.0;      // controller ticks per second [Hz]; a divisor of the physics rate
   std::string start = "standing";    // initial posture: "standing" (the robot file's, feet on the floor)

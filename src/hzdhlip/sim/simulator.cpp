@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "hzdhlip/control/controller.hpp"
+#include "hzdhlip/control/controller_config.hpp"
 #include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/dynamics/algorithms.hpp"
 #include "hzdhlip/estimation/sim_estimation.hpp"
@@ -20,12 +21,7 @@
 
 namespace hzdhlip::sim {
 
-std::filesystem::path defaultLibraryPath() {
-  // The HZD library once it is generated; until then the synthetic stand-in.
-  const auto hzd = dataDir() / "gaits" / "library.yaml";
-  if (std::filesystem::exists(hzd)) return hzd;
-  return dataDir() / "gaits" / "synthetic_library.yaml";
-}
+std::filesystem::path defaultLibraryPath() { return dataDir() / "gaits" / "adam_library.yaml"; }
 
 SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesystem::path& robot_file,
                       const std::filesystem::path& library_file, const std::filesystem::path& controller_file) {
@@ -34,9 +30,15 @@ SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesy
   s.scene_file = model_file.empty() ? s.robot.model : model_file;
   s.mj = loadMujocoModel(s.scene_file);
   s.model = dyn::buildModel(s.mj.get());
-  s.library = loadGaitLibrary(library_file.empty() ? defaultLibraryPath() : library_file);
-  s.controller = controller_file.empty() ? control::loadControllerConfig(control::defaultControllerConfigPath())
-                                         : control::loadControllerConfig(controller_file);
+  // Defaults: the robot file's library and controller, else the bundled ADAM ones.
+  const std::filesystem::path lib = !library_file.empty()  ? library_file
+                                    : !s.robot.library.empty() ? s.robot.library
+                                                               : defaultLibraryPath();
+  const std::filesystem::path ctl = !controller_file.empty()  ? controller_file
+                                    : !s.robot.controller.empty() ? s.robot.controller
+                                                                  : control::defaultControllerConfigPath();
+  s.library = loadGaitLibrary(lib);
+  s.controller = control::loadControllerConfig(ctl);
   return s;
 }
 
@@ -114,7 +116,11 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     }
   }
 
-  control::Controller ctl(model, setup.robot, setup.library, setup.controller);
+  const control::ControllerConfig ctl_cfg =
+      sc.controller_overrides.empty()
+          ? setup.controller
+          : control::applyControllerConfig(sc.controller_overrides, setup.controller, sc.name + ": controller");
+  control::Controller ctl(model, setup.robot, setup.library, ctl_cfg);
   control::RobotState state;
   state.q.resize(model.n);
   state.qd.resize(model.n);

@@ -28,12 +28,12 @@ struct SimSetup {
   control::ControllerConfig controller;
 };
 
-// Loads the files; empty paths mean the bundled defaults (robot.yaml's scene, the
-// synthetic library, data/control/adam.yaml).
+// Loads the files; empty paths mean the defaults: the robot file's scene, its `library` and
+// `controller` (else defaultLibraryPath() and data/control/adam.yaml).
 SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesystem::path& robot_file,
                       const std::filesystem::path& library_file, const std::filesystem::path& controller_file);
 
-// The bundled gait library.
+// The bundled HZD gait library of ADAM (data/gaits/adam_library.yaml).
 std::filesystem::path defaultLibraryPath();
 
 struct PushResult {
