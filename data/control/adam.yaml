@@ -4,7 +4,7 @@
 gain: deadbeat
 step_filter_time: 0.01
 step_integral_gain: 0.1   # sagittal integral action on the pre-impact v_x error
-step_integral_gain_y: 0.3 # frontal integral action on the pre-impact outward COM offset
+step_integral_gain_y: 0.1 # frontal integral action on the pre-impact outward COM offset
 step_time_adaptation: 0.3 # the H-LIP's step time follows the measured touchdown phase
 swing_z_end_offset: -0.004  # swing_z lowered in proportion to the phase (-4 mm at the end)
 step_x_max: 0.25

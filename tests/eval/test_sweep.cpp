@@ -47,6 +47,49 @@ TEST(Sweep, BadPathsAndKeysAreErrors) {
   EXPECT_THROW(parseSweep("axes: []\n", "s", "."), InputError);
   EXPECT_THROW(parseSweep("scenario: missing.yaml\n", "s", "/nonexistent"), InputError);
   EXPECT_THROW(parseSweep("scenario: {pushes: [{t: 1}]}\naxes: [{key: pushes.3.t, values: [1]}]\n", "s", "."), InputError);
+  EXPECT_THROW(parseSweep(std::string(kSweep) + "group_by: [force]\n", "s", "."), InputError);  // no such axis
+  EXPECT_THROW(parseSweep(std::string(kSweep) + "success_steps: 0\n", "s", "."), InputError);
+  EXPECT_THROW(parseSweep(std::string(kSweep) + "success_steps: 2.5\n", "s", "."), InputError);
+}
+
+// Outcomes without running anything: run i recovers in (i % 6) steps; run 7 falls.
+std::vector<RunOutcome> syntheticOutcomes(size_t n) {
+  std::vector<RunOutcome> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    out[i].pushes = 1;
+    out[i].fell = i == 7;
+    out[i].recovered = out[i].fell ? 0 : 1;
+    out[i].max_recovery_steps = static_cast<int>(i % 6);
+  }
+  return out;
+}
+
+TEST(Sweep, SuccessStepsAndGroupsPoolTheOtherAxes) {
+  const Sweep s = parseSweep(std::string(kSweep) + "success_steps: 3\ngroup_by: [fy]\n", "sweep.yaml", ".");
+  EXPECT_EQ(s.success_steps, 3);
+  ASSERT_EQ(s.group_by, (std::vector<int>{0}));
+  const auto specs = expand(s);  // 3 forces x 2 times x 2 repeats; runs 0-3 at 40 N, 4-7 at 80 N, 8-11 at 120 N
+  const auto outcomes = syntheticOutcomes(specs.size());
+  // Steps per run: 0 1 2 3 | 4 5 0 F | 2 3 4 5 -> within 3 steps: 4/4, 1/4 (and a fall), 2/4.
+  const auto groups = summariseGroups(s, specs, outcomes);
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_EQ(groups[0].labels, (std::vector<std::string>{"40"}));
+  EXPECT_EQ(groups[0].runs, 4);
+  EXPECT_DOUBLE_EQ(groups[0].success_rate, 1.0);
+  EXPECT_DOUBLE_EQ(groups[1].success_rate, 0.25);
+  EXPECT_EQ(groups[1].falls, 1);
+  EXPECT_DOUBLE_EQ(groups[2].success_rate, 0.5);
+  EXPECT_EQ(groups[2].max_recovery_steps, 5);
+  EXPECT_DOUBLE_EQ(groups[2].mean_recovery_steps, 3.5);
+  // Per cell (2 runs each) with the same criterion; and no groups without group_by.
+  const auto cells = summarise(s, specs, outcomes);
+  ASSERT_EQ(cells.size(), 6u);
+  EXPECT_EQ(cells[1].labels, (std::vector<std::string>{"40", "2.1"}));
+  EXPECT_DOUBLE_EQ(cells[1].success_rate, 1.0);  // steps 2, 3
+  EXPECT_DOUBLE_EQ(cells[2].success_rate, 0.0);  // steps 4, 5
+  EXPECT_DOUBLE_EQ(cells[3].success_rate, 0.5);  // 0 steps, and a fall
+  EXPECT_EQ(cells[3].falls, 1);
+  EXPECT_TRUE(summariseGroups(parseSweep(kSweep, "s", "."), specs, outcomes).empty());
 }
 
 TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {

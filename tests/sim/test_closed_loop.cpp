@@ -91,7 +91,7 @@ TEST(SimClosedLoop, WalksForwardAt0p5) {
 // Lateral pushes (60 N, 0.1 s, walking in place) at four phases spread over one step
 // (a right touchdown at t = 5.12 s), in both directions. The paper's figure (recovered
 // within 4 steps) is NOT reached: these assertions are the honest figures of the bundled
-// controller (measured 5, 10, 10, 6 steps for +y and 7, 13, 14, 10 for -y;
+// controller (measured 5, 7, 7, 5 steps for +y and 4, 11, 11, 10 for -y;
 // data/sweeps/push_lateral.yaml, 12 phases, has the full table; docs/controller.md
 // "Push recovery").
 TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
@@ -107,7 +107,7 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
       const std::string what = "push fy = " + std::to_string(fy) + " N at t = " + std::to_string(t) + " s";
       EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
       EXPECT_TRUE(r.pushes[0].recovered) << what;
-      EXPECT_LE(r.pushes[0].recovery_steps, 15) << what << " (the paper's figure is 4: not reached)";
+      EXPECT_LE(r.pushes[0].recovery_steps, 13) << what << " (the paper's figure is 4: not reached)";
     }
   }
 }

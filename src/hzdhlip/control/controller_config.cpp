@@ -87,7 +87,7 @@ ControllerConfig defaultControllerConfig() {
   c.step_time_adaptation = 0.3;
   c.swing_z_end_offset = -0.004;
   c.step_integral_gain = 0.1;
-  c.step_integral_gain_y = 0.3;
+  c.step_integral_gain_y = 0.1;
   return c;
 }
 

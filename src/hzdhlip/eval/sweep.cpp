@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -67,7 +68,7 @@ Sweep parseSweep(const std::string& yaml, const std::string& name, const std::fi
   }
   try {
     if (!root.IsMap()) throw InputError(name + ": expected a mapping");
-    const std::set<std::string> keys{"scenario", "repeats", "axes"};
+    const std::set<std::string> keys{"scenario", "repeats", "axes", "success_steps", "group_by"};
     for (const auto& kv : root) {
       if (!keys.count(kv.first.as<std::string>())) {
         throw InputError(name + ": unknown key '" + kv.first.as<std::string>() + "'");
@@ -109,6 +110,23 @@ Sweep parseSweep(const std::string& yaml, const std::string& name, const std::fi
         // Fail now, not in a worker, when the path does not exist.
         setPath(YAML::Clone(s.base), ax.key, ax.values[0], w);
         s.axes.push_back(std::move(ax));
+      }
+    }
+    if (root["success_steps"]) {
+      const double n = root["success_steps"].as<double>();
+      if (!(n >= 1 && n <= 1000) || n != std::floor(n)) {
+        throw InputError(name + ": key 'success_steps': expected an integer from 1 to 1000");
+      }
+      s.success_steps = static_cast<int>(n);
+    }
+    if (root["group_by"]) {
+      if (!root["group_by"].IsSequence()) throw InputError(name + ": key 'group_by': expected a list of axis names");
+      for (const auto& g : root["group_by"]) {
+        const std::string gn = g.as<std::string>();
+        int idx = -1;
+        for (size_t i = 0; i < s.axes.size(); ++i) if (s.axes[i].name == gn) idx = static_cast<int>(i);
+        if (idx < 0) throw InputError(name + ": key 'group_by': no axis named '" + gn + "'");
+        s.group_by.push_back(idx);
       }
     }
   } catch (const YAML::Exception& e) {
@@ -270,33 +288,63 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
   return out;
 }
 
-std::vector<CellSummary> summarise(const Sweep& sweep, const std::vector<RunSpec>& specs,
-                                   const std::vector<RunOutcome>& outcomes) {
-  (void)sweep;
-  std::map<int, CellSummary> cells;
-  std::map<int, int> recovered_count;
-  std::map<int, double> recovered_sum;
+namespace {
+// Summaries of the runs with equal `key(spec)`, in the order of first appearance, labelled
+// `label(spec)`.
+template <class Key, class Label>
+std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSpec>& specs,
+                                     const std::vector<RunOutcome>& outcomes, const Key& key, const Label& label) {
+  std::map<decltype(key(specs.front())), size_t> index;
+  std::vector<CellSummary> out;
+  std::vector<int> recovered_count;
+  std::vector<double> recovered_sum;
   for (size_t i = 0; i < specs.size(); ++i) {
-    auto& c = cells[specs[i].cell];
-    c.labels = specs[i].labels;
+    const auto k = key(specs[i]);
+    auto it = index.find(k);
+    if (it == index.end()) {
+      it = index.emplace(k, out.size()).first;
+      out.emplace_back();
+      out.back().labels = label(specs[i]);
+      recovered_count.push_back(0);
+      recovered_sum.push_back(0);
+    }
+    const size_t c_i = it->second;
+    CellSummary& c = out[c_i];
     const auto& o = outcomes[i];
     ++c.runs;
     if (!o.ok) ++c.errors;
     if (o.fell) ++c.falls;
-    if (o.success()) ++c.successes;
+    if (o.success(sweep.success_steps)) ++c.successes;
     if (o.ok && o.recovered > 0) {
-      recovered_count[specs[i].cell] += 1;
-      recovered_sum[specs[i].cell] += o.max_recovery_steps;
+      recovered_count[c_i] += 1;
+      recovered_sum[c_i] += o.max_recovery_steps;
       c.max_recovery_steps = std::max(c.max_recovery_steps, o.max_recovery_steps);
     }
   }
-  std::vector<CellSummary> out;
-  for (auto& [id, c] : cells) {
-    c.success_rate = c.runs ? static_cast<double>(c.successes) / c.runs : 0.0;
-    c.mean_recovery_steps = recovered_count[id] ? recovered_sum[id] / recovered_count[id] : 0.0;
-    out.push_back(c);
+  for (size_t i = 0; i < out.size(); ++i) {
+    out[i].success_rate = out[i].runs ? static_cast<double>(out[i].successes) / out[i].runs : 0.0;
+    out[i].mean_recovery_steps = recovered_count[i] ? recovered_sum[i] / recovered_count[i] : 0.0;
   }
   return out;
+}
+}  // namespace
+
+std::vector<CellSummary> summarise(const Sweep& sweep, const std::vector<RunSpec>& specs,
+                                   const std::vector<RunOutcome>& outcomes) {
+  if (specs.empty()) return {};
+  return summariseBy(
+      sweep, specs, outcomes, [](const RunSpec& r) { return r.cell; }, [](const RunSpec& r) { return r.labels; });
+}
+
+std::vector<CellSummary> summariseGroups(const Sweep& sweep, const std::vector<RunSpec>& specs,
+                                         const std::vector<RunOutcome>& outcomes) {
+  if (sweep.group_by.empty() || specs.empty()) return {};
+  auto group = [&](const RunSpec& r) {
+    std::vector<std::string> k;
+    for (const int a : sweep.group_by) k.push_back(r.labels.at(static_cast<size_t>(a)));
+    return k;
+  };
+  return summariseBy(sweep, specs, outcomes, group, group);
 }
 
 }  // namespace hzdhlip::eval

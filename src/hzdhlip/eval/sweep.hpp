@@ -9,7 +9,9 @@
 //     - {name: push_t,  key: pushes.0.t,       values: [6.0, 6.06, 6.12, 6.18]}
 //
 // `key` is a dotted path into the scenario's YAML (list entries by index). A run succeeds
-// when the robot does not fall and recovers from every push.
+// when the robot does not fall and recovers from every push (within `success_steps`
+// steps, when given). `group_by: [axis names]` adds a summary per combination of those
+// axes, pooling the others (e.g. success per push magnitude over phases and directions).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -32,6 +34,8 @@ struct Sweep {
   std::string base_name;
   int repeats = 1;
   std::vector<Axis> axes;
+  int success_steps = -1;           // > 0: a push counts only if recovered within this many steps
+  std::vector<int> group_by;        // axis indices to summarise by (empty: no groups)
 };
 
 // One run of one cell.
@@ -49,7 +53,9 @@ struct RunOutcome {
   int pushes = 0, recovered = 0;
   int max_recovery_steps = 0;       // over the recovered pushes
   double vx_rmse = 0;
-  bool success() const { return ok && !fell && recovered == pushes; }
+  bool success(int max_steps = -1) const {
+    return ok && !fell && recovered == pushes && (max_steps <= 0 || pushes == 0 || max_recovery_steps <= max_steps);
+  }
 };
 
 struct CellSummary {
@@ -78,5 +84,10 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
 
 std::vector<CellSummary> summarise(const Sweep& sweep, const std::vector<RunSpec>& specs,
                                    const std::vector<RunOutcome>& outcomes);
+
+// The same pooled over the axes not in sweep.group_by (labels: the group axes' values, in
+// group_by order); empty when the sweep has no group_by.
+std::vector<CellSummary> summariseGroups(const Sweep& sweep, const std::vector<RunSpec>& specs,
+                                         const std::vector<RunOutcome>& outcomes);
 
 }  // namespace hzdhlip::eval
