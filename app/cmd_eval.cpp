@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "command.hpp"
+#include "setup_options.hpp"
 #include "hzdhlip/eval/sweep.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
@@ -22,7 +23,8 @@ namespace {
 
 RunFn setupEval(CLI::App& sub) {
   struct Opts {
-    std::string sweep, library, model, robot, controller, out;
+    std::string sweep, out;
+    SetupOptions setup;
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool json = false;
   };
@@ -30,17 +32,14 @@ RunFn setupEval(CLI::App& sub) {
   sub.add_option("sweep", o->sweep, "Sweep file (YAML; docs/scenario-format.md)")->required();
   sub.add_option("--jobs,-j", o->jobs, "Worker processes")->capture_default_str()->check(CLI::Range(1, 256));
   sub.add_option("--out", o->out, "Write the table as CSV");
-  sub.add_option("--library", o->library, "Gait library (default: the bundled one)");
-  sub.add_option("--model", o->model, "MuJoCo scene (default: the robot file's)");
-  sub.add_option("--robot", o->robot, "Robot file (default: data/models/adam/robot.yaml)");
-  sub.add_option("--controller", o->controller, "Controller config (default: data/control/adam.yaml)");
+  addSetupOptions(sub, o->setup);
   sub.add_flag("--json", o->json, "Print one JSON object on stdout");
   return [o]() {
     const eval::Sweep sweep = eval::loadSweep(o->sweep);
     const auto specs = eval::expand(sweep);
     // Every scenario is parsed up front, so a bad value fails before any run.
     for (const auto& s : specs) sim::parseScenario(s.scenario_yaml, s.scenario_name);
-    const sim::SimSetup setup = sim::loadSimSetup(o->model, o->robot, o->library, o->controller);
+    const sim::SimSetup setup = loadSetup(o->setup);
     auto run = [&](const eval::RunSpec& spec) {
       const sim::Scenario sc = sim::parseScenario(spec.scenario_yaml, spec.scenario_name);
       const sim::SimResult r = sim::simulate(setup, sc);

@@ -32,6 +32,7 @@
 #include <regex>
 
 #include "command.hpp"
+#include "setup_options.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/error.hpp"
@@ -88,16 +89,14 @@ struct Cleanup {
 
 RunFn setupSim(CLI::App& sub) {
   struct Opts {
-    std::string scenario, library, model, robot, controller, log;
+    std::string scenario, log;
+    SetupOptions setup;
     std::string plots, video, tiles, video_size = "1280x720";
     bool json = false, quiet = false;
   };
   auto o = std::make_shared<Opts>();
   sub.add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
-  sub.add_option("--library", o->library, "Gait library (default: the bundled one)");
-  sub.add_option("--model", o->model, "MuJoCo scene (default: the robot file's)");
-  sub.add_option("--robot", o->robot, "Robot file (default: data/models/adam/robot.yaml)");
-  sub.add_option("--controller", o->controller, "Controller config (default: data/control/adam.yaml)");
+  addSetupOptions(sub, o->setup);
   sub.add_option("--log", o->log, "Write a CSV log, one row per control tick");
   sub.add_option("--plots", o->plots, "Write the figures (PNG) into this directory (created if needed)");
   sub.add_option("--video", o->video, "Render the run into an H.264 video (needs an X display: xvfb-run)");
@@ -124,7 +123,7 @@ RunFn setupSim(CLI::App& sub) {
       if (!file.empty() && fs::is_directory(file)) throw InputError(std::string(opt) + " " + file + ": is a directory");
     }
     const sim::Scenario sc = sim::loadScenario(o->scenario);
-    const sim::SimSetup setup = sim::loadSimSetup(o->model, o->robot, o->library, o->controller);
+    const sim::SimSetup setup = loadSetup(o->setup);
     if (want_video) makeParentDir("--video", o->video);
     if (want_tiles) makeParentDir("--tiles", o->tiles);
     if (want_plots) makeParentDir("--plots", o->plots);

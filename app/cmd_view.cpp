@@ -13,8 +13,11 @@
 // floor, COM above the feet's midpoint at the library's z0 by the task-space IK), and R
 // resets to it.
 // With a SCENARIO its command table drives the robot until the first command key; then the
-// keys do, starting from the command of that moment. Its pushes are not applied (P pushes).
-// Terrain is not built: the viewer shows the robot file's scene.
+// keys do, starting from the command of that moment. The robot walks in the scenario's world
+// as in `hzdhlip sim` (sim::scenarioModel, sim::ScenarioPushes): on its terrain, with its
+// model mismatch (including the actuator delay), and its pushes act at their times (after R
+// again from t = 0); P adds the viewer's own push on top. The estimator is always the true
+// state (estimator: kalman is not run here).
 //
 // Keys and mouse: see src/hzdhlip/viz/viewer.hpp (arrows vx/vy, Q/E yaw rate, P push,
 // space pause, R reset, Esc quit). The overlay shows the command, the measured torso
@@ -24,11 +27,13 @@
 //
 // --stand: no controller; the model's "stand" keyframe held by joint PD, the torso in a soft
 // harness unless --no-harness (for a robot without a gait library yet). --duration S quits
-// at S s of simulated time; --json then prints {sim_time, steps, fell, torso [x, y, z]} on
-// stdout. Without a display it prints "no display: run under xvfb-run" and exits with code 2.
+// at S s of simulated time (exactly: the last physics step ends there); --json then prints
+// {sim_time, steps, fell, torso [x, y, z], torso_velocity [vx, vy, vz] (world frame),
+// pushes_applied, push_impulse [N s], terrain {type, geoms}} on stdout. Without a display it prints "no display: run under xvfb-run" and exits with code 2.
 #include <spdlog/spdlog.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,19 +45,22 @@
 #include "command.hpp"
 #include "hzdhlip/control/controller.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/perturb/perturb.hpp"
 #include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/sim/start.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/viz/render.hpp"
 #include "hzdhlip/viz/viewer.hpp"
+#include "setup_options.hpp"
 
 namespace hzdhlip::app {
 namespace {
 
 struct ViewOpts {
   std::string scenario;
-  std::string library, model, robot, controller;
+  SetupOptions setup;
   int width = 1280, height = 800;
   double duration = 0;
   bool stand = false;
@@ -67,13 +75,17 @@ std::string fmt3(const char* format, double a, double b = 0, double c = 0, doubl
   return buf;
 }
 
-// The closed loop behind the viewer: controller + MuJoCo, one physics step per call.
+// The closed loop behind the viewer: controller + MuJoCo, one physics step per call, in the
+// scenario's world (terrain, mismatch, pushes) when there is a scenario.
 struct WalkingLoop {
   std::shared_ptr<const sim::SimSetup> setup;
   std::optional<sim::Scenario> scenario;
+  MjModelPtr world;  // the simulated model: setup's scene with the scenario's terrain and mismatch
+  std::optional<sim::ScenarioPushes> pushes;
   std::unique_ptr<control::Controller> ctl;
+  std::unique_ptr<ActuatorDelay> delay;  // mismatch.actuator_delay > 0
   control::RobotState state;
-  Eigen::VectorXd torque;
+  Eigen::VectorXd torque, applied;
   int foot_site[2] = {-1, -1}, foot_geom[2] = {-1, -1};
   int torso = -1;
   int n_sub = 1;   // physics steps per control tick
@@ -82,10 +94,19 @@ struct WalkingLoop {
   bool fell = false;
   std::string fall_reason;
   bool keys_used = false;  // the keys drive the command (no longer the scenario's table)
+  // Pushes: the scenario's (at their times) and the viewer's key push (P) on top.
+  double push_duration = 0.1;
+  Eigen::Vector3d key_force = Eigen::Vector3d::Zero();
+  double key_push_until = -1;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();    // acting during this control tick [N]
+  bool scenario_pushing = false;
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();  // ∫ force dt since reset [N s]
+  int last_push = -1, pushes_applied = 0;             // scenario pushes started since reset
 
   WalkingLoop(std::shared_ptr<const sim::SimSetup> s, std::optional<sim::Scenario> sc)
       : setup(std::move(s)), scenario(std::move(sc)) {
-    const mjModel* m = setup->mj.get();
+    world = scenario ? sim::scenarioModel(*setup, *scenario) : MjModelPtr(mj_copyModel(nullptr, setup->mj.get()));
+    const mjModel* m = world.get();
     for (int k = 0; k < 2; ++k) {
       const auto& f = setup->robot.foot(static_cast<Side>(k));
       foot_site[k] = mj_name2id(m, mjOBJ_SITE, f.site.c_str());
@@ -108,13 +129,18 @@ struct WalkingLoop {
                          std::to_string(1.0 / m->opt.timestep) + " Hz");
       }
       fall_height = scenario->fall_height;
+      pushes.emplace(m, *scenario, torso);
     }
     ctl = std::make_unique<control::Controller>(setup->model, setup->robot, setup->library, setup->controller);
     state.q.resize(setup->model.n);
     state.qd.resize(setup->model.n);
     state.contact_known = true;
     torque.setZero(setup->model.nu);
+    applied.setZero(setup->model.nu);
   }
+
+  double actuatorDelay() const { return scenario ? scenario->mismatch.actuator_delay : 0.0; }
+  std::string terrainType() const { return scenario ? terrainTypeName(scenario->terrain_spec.type) : "flat"; }
 
   void readState(const mjData* d) {
     state.t = d->time;
@@ -134,9 +160,24 @@ struct WalkingLoop {
     readState(d);
     ctl->reset(state);
     torque.setZero();
+    applied.setZero();
+    if (actuatorDelay() > 0) {
+      delay = std::make_unique<ActuatorDelay>(m->nu, actuatorDelay(), n_sub * m->opt.timestep);
+    }
+    key_push_until = -1;
+    force.setZero();
+    scenario_pushing = false;
+    impulse.setZero();
+    last_push = -1;
+    pushes_applied = 0;
     tick = 0;
     fell = false;
     fall_reason.clear();
+  }
+
+  void keyPush(const mjData* d, const std::array<double, 3>& f) {
+    key_force = Eigen::Vector3d(f[0], f[1], f[2]);
+    key_push_until = d->time + push_duration;
   }
 
   void checkFall(const mjModel* m, const mjData* d) {
@@ -158,13 +199,35 @@ struct WalkingLoop {
     }
   }
 
+  // One physics step; every n_sub steps a control tick (as sim::simulate: torques through
+  // the actuator delay, then the pushes acting at the tick's time, held over the tick).
   void step(const mjModel* m, mjData* d, const viz::ViewerCommand& c) {
     if (tick % n_sub == 0) {
       readState(d);
       ctl->update(state, control::Command{c.vx, c.vy, c.yaw_rate}, torque);
-      for (int a = 0; a < m->nu; ++a) d->ctrl[a] = torque[a];
+      if (delay) {
+        delay->step(d->time, torque, applied);
+      } else {
+        applied = torque;
+      }
+      for (int a = 0; a < m->nu; ++a) d->ctrl[a] = applied[a];
+      if (pushes) {
+        force = pushes->apply(m, d, d->time);
+        const int active = pushes->activeAt(d->time);
+        if (active >= 0 && active != last_push) ++pushes_applied;
+        last_push = active;
+        scenario_pushing = active >= 0;
+      } else {
+        for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * torso + k] = 0;
+        force.setZero();
+      }
+      if (d->time < key_push_until - 1e-9) {
+        for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * torso + k] += key_force[k];
+        force += key_force;
+      }
     }
     mj_step(m, d);
+    impulse += force * m->opt.timestep;
     ++tick;
     checkFall(m, d);
   }
@@ -178,6 +241,17 @@ struct WalkingLoop {
     lines.emplace_back("H-LIP step x y", fmt3("%+.3f m  %+.3f m", st.step.x(), st.step.y()));
     lines.emplace_back("nominal step x y", fmt3("%+.3f m  %+.3f m", st.step_nominal.x(), st.step_nominal.y()));
     lines.emplace_back("COM vel. (H-LIP)", fmt3("%+.2f m/s  %+.2f m/s", st.com_vel.x(), st.com_vel.y()));
+    if (force.squaredNorm() > 0) {
+      lines.emplace_back("push", fmt3("%+.0f %+.0f %+.0f N", force.x(), force.y(), force.z()) +
+                                     (scenario_pushing ? "  (scenario)" : "  (key)"));
+    }
+    if (scenario) {
+      const int geoms = sim::terrainGeomCount(*setup, world.get());
+      std::string world_line = terrainType() + " terrain" + (geoms > 0 ? " (" + std::to_string(geoms) + " geoms)" : "");
+      if (scenario->mismatch.any()) world_line += ", model mismatch";
+      if (!scenario->pushes.empty()) world_line += ", " + std::to_string(scenario->pushes.size()) + " pushes";
+      lines.emplace_back("scenario world", world_line);
+    }
     if (st.safe_stop) lines.emplace_back("SAFE STOP", "non-finite state: press R");
     if (fell) lines.emplace_back("FELL", fall_reason + ": press R");
     return lines;
@@ -188,6 +262,7 @@ viz::ViewerCallbacks walkingCallbacks(const std::shared_ptr<WalkingLoop>& loop) 
   viz::ViewerCallbacks cb;
   cb.reset = [loop](const mjModel* m, mjData* d) { loop->reset(m, d); };
   cb.step = [loop](const mjModel* m, mjData* d, const viz::ViewerCommand& c) { loop->step(m, d, c); };
+  cb.push = [loop](const mjModel*, mjData* d, const std::array<double, 3>& f) { loop->keyPush(d, f); };
   cb.overlay = [loop](const mjModel*, const mjData*) {
     viz::OverlayLines lines = loop->overlay();
     if (loop->scenario) {
@@ -213,10 +288,7 @@ RunFn setupView(CLI::App& sub) {
   auto o = std::make_shared<ViewOpts>();
   sub.add_option("scenario", o->scenario, "Scenario file (YAML): its command table until a key is pressed")
       ->check(CLI::ExistingFile);
-  sub.add_option("--library", o->library, "Gait library (default: the bundled one)");
-  sub.add_option("--model", o->model, "MuJoCo scene (default: the robot file's)");
-  sub.add_option("--robot", o->robot, "Robot file (default: data/models/adam/robot.yaml)");
-  sub.add_option("--controller", o->controller, "Controller config (default: data/control/adam.yaml)");
+  addSetupOptions(sub, o->setup);
   sub.add_option("--width", o->width, "Window width [px]")->capture_default_str();
   sub.add_option("--height", o->height, "Window height [px]")->capture_default_str();
   sub.add_option("--duration", o->duration, "Quit at this simulation time [s] (0: when closed)")
@@ -224,7 +296,9 @@ RunFn setupView(CLI::App& sub) {
   sub.add_flag("--stand", o->stand, "No controller: hold the stand keyframe by joint PD (torso in a harness)");
   sub.add_flag("--no-harness", o->no_harness, "With --stand: do not hold the torso (the robot falls over)");
   sub.add_flag("--paused", o->paused, "Start paused");
-  sub.add_flag("--json", o->json, "At the end print {sim_time, steps, fell, torso} on stdout");
+  sub.add_flag("--json", o->json,
+               "At the end print {sim_time, steps, fell, torso, torso_velocity, pushes_applied, push_impulse, "
+               "terrain} on stdout");
   return [o]() {
     if (o->width < 64 || o->height < 64) {
       throw InputError("--width/--height: expected at least 64 px, got " + std::to_string(o->width) +
@@ -245,19 +319,23 @@ RunFn setupView(CLI::App& sub) {
     const mjModel* m = nullptr;
     viz::ViewerCallbacks cb;
     if (o->stand) {
-      stand_model = loadMujocoModel(o->model.empty() ? defaultModelPath() : std::filesystem::path(o->model));
+      stand_model = loadMujocoModel(o->setup.model.empty() ? defaultModelPath() : std::filesystem::path(o->setup.model));
       m = stand_model.get();
       viz::StandingOptions stand;
       stand.harness = !o->no_harness;
       cb = viz::standingCallbacks(m, stand);
-      vo.title = "hzdhlip view (standing): " + std::filesystem::path(o->model.empty() ? defaultModelPath().string() : o->model).filename().string();
+      vo.title = "hzdhlip view (standing): " +
+                 std::filesystem::path(o->setup.model.empty() ? defaultModelPath().string() : o->setup.model)
+                     .filename()
+                     .string();
     } else {
       std::optional<sim::Scenario> sc;
       if (!o->scenario.empty()) sc = sim::loadScenario(o->scenario);
-      auto setup = std::make_shared<const sim::SimSetup>(sim::loadSimSetup(o->model, o->robot, o->library, o->controller));
+      auto setup = std::make_shared<const sim::SimSetup>(loadSetup(o->setup));
       if (setup->library.gaits.empty()) throw InputError("view: the gait library has no gaits");
       loop = std::make_shared<WalkingLoop>(setup, std::move(sc));
-      m = setup->mj.get();
+      loop->push_duration = vo.push_duration;
+      m = loop->world.get();
       cb = walkingCallbacks(loop);
       vo.torso_body = setup->robot.torso_body;
       const double lo = setup->library.gaits.front().vx, hi = setup->library.gaits.back().vx;
@@ -276,7 +354,17 @@ RunFn setupView(CLI::App& sub) {
       j["fell"] = loop ? loop->fell : false;
       if (loop && loop->fell) j["fall_reason"] = loop->fall_reason;
       const int torso = mj_name2id(m, mjOBJ_BODY, vo.torso_body.c_str());
-      if (torso >= 0) j["torso"] = {d->xpos[3 * torso], d->xpos[3 * torso + 1], d->xpos[3 * torso + 2]};
+      if (torso >= 0) {
+        j["torso"] = {d->xpos[3 * torso], d->xpos[3 * torso + 1], d->xpos[3 * torso + 2]};
+        mjtNum vel[6];  // [angular; linear] at the body origin, world orientation
+        mj_objectVelocity(m, d.get(), mjOBJ_BODY, torso, vel, 0);
+        j["torso_velocity"] = {vel[3], vel[4], vel[5]};
+      }
+      if (loop) {
+        j["pushes_applied"] = loop->pushes_applied;
+        j["push_impulse"] = {loop->impulse.x(), loop->impulse.y(), loop->impulse.z()};
+        j["terrain"] = {{"type", loop->terrainType()}, {"geoms", sim::terrainGeomCount(*loop->setup, m)}};
+      }
       std::cout << j.dump(2) << "\n";
     }
     return kExitOk;

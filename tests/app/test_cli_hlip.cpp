@@ -1,44 +1,17 @@
 // `hzdhlip hlip`: runs the built tool and compares its JSON with the library.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_run.hpp"
 #include "hzdhlip/hlip/hlip.hpp"
 
 namespace hzdhlip {
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;  // stdout only; stderr goes to `err`
-  std::string err;
-};
-
-// Runs `hzdhlip <args>`, capturing stdout and stderr separately.
-RunResult runCli(const std::string& args) {
-  const std::string err_file =
-      ::testing::TempDir() + "cli_hlip_stderr_" + std::to_string(::getpid()) + ".txt";
-  const std::string cmd = std::string("'") + HZDHLIP_CLI + "' " + args + " 2>'" + err_file + "'";
-  RunResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (FILE* f = std::fopen(err_file.c_str(), "r")) {
-    while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) r.err.append(buf.data(), n);
-    std::fclose(f);
-    std::remove(err_file.c_str());
-  }
-  return r;
-}
+using test::CliResult;
+using test::runTool;
 
 void expectState(const nlohmann::json& j, const HlipOrbitState& s) {
   EXPECT_DOUBLE_EQ(j.at("p").get<double>(), s.p);
@@ -47,9 +20,9 @@ void expectState(const nlohmann::json& j, const HlipOrbitState& s) {
 }
 
 TEST(CliHlip, JsonMatchesTheLibrary) {
-  const RunResult r =
-      runCli("hlip --z0 0.7 --tssp 0.35 --tdsp 0.1 --vx 0.4 --vy -0.1 --width 0.2 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliResult r =
+      runTool("hlip --z0 0.7 --tssp 0.35 --tdsp 0.1 --vx 0.4 --vy -0.1 --width 0.2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
   nlohmann::json j;
   ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << r.out;  // exactly one JSON document
   ASSERT_TRUE(j.is_object());
@@ -72,8 +45,8 @@ TEST(CliHlip, JsonMatchesTheLibrary) {
 }
 
 TEST(CliHlip, DefaultsAreZeroSpeedZeroWidthNoDsp) {
-  const RunResult r = runCli("hlip --z0 0.8 --tssp 0.3 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliResult r = runTool("hlip --z0 0.8 --tssp 0.3 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const Hlip h(HlipParams{0.8, 0.3, 0.0, 9.81});
   EXPECT_DOUBLE_EQ(j["T"].get<double>(), 0.3);
@@ -83,14 +56,14 @@ TEST(CliHlip, DefaultsAreZeroSpeedZeroWidthNoDsp) {
 }
 
 TEST(CliHlip, GravityFlag) {
-  const RunResult r = runCli("hlip --z0 1 --tssp 0.3 --g 4 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliResult r = runTool("hlip --z0 1 --tssp 0.3 --g 4 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.out)["lambda"].get<double>(), 2.0);
 }
 
 TEST(CliHlip, HumanReadableByDefault) {
-  const RunResult r = runCli("hlip --z0 0.8 --tssp 0.3 --vx 0.3 --vy 0 --width 0.2");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CliResult r = runTool("hlip --z0 0.8 --tssp 0.3 --vx 0.3 --vy 0 --width 0.2");
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("Deadbeat"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Period-1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Period-2"), std::string::npos) << r.out;
@@ -99,12 +72,12 @@ TEST(CliHlip, HumanReadableByDefault) {
 
 TEST(CliHlip, NegativeHeightExitsWithCode2AndOneErrorLine) {
   for (const char* args : {"hlip --z0 -1 --tssp 0.3", "hlip --z0=-1 --tssp 0.3"}) {
-    const RunResult r = runCli(args);
-    EXPECT_EQ(r.exit_code, 2) << args;
+    const CliResult r = runTool(args);
+    EXPECT_EQ(r.code, 2) << args;
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_NE(r.err.find("--z0"), std::string::npos) << r.err;
   }
-  const RunResult r = runCli("hlip --z0=-1 --tssp 0.3");
+  const CliResult r = runTool("hlip --z0=-1 --tssp 0.3");
   EXPECT_EQ(r.err, "hzdhlip: error: --z0: expected a positive number, got -1\n");
 }
 
@@ -115,21 +88,21 @@ TEST(CliHlip, OtherNonPhysicalInputsExitWithCode2) {
         "hlip --z0 0.8 --tssp 0.3 --width=-0.1", "hlip --z0 nan --tssp 0.3",
         "hlip --z0 0.8 --tssp 0.3 --vx inf", "hlip --z0 abc --tssp 0.3", "hlip --tssp 0.3",
         "hlip --z0 0.8"}) {
-    const RunResult r = runCli(args);
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    const CliResult r = runTool(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_FALSE(r.err.empty()) << args;
   }
 }
 
 TEST(CliHlip, UnknownFlagExitsWithCode2) {
-  const RunResult r = runCli("hlip --z0 0.8 --tssp 0.3 --bogus 1");
-  EXPECT_EQ(r.exit_code, 2);
+  const CliResult r = runTool("hlip --z0 0.8 --tssp 0.3 --bogus 1");
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
 }
 
 TEST(CliHlip, HelpExitsZero) {
-  const RunResult r = runCli("hlip --help");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const CliResult r = runTool("hlip --help");
+  EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE((r.out + r.err).find("--z0"), std::string::npos);
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../viz/viz_test_util.hpp"
+#include "cli_run.hpp"
 
 namespace hzdhlip::app {
 namespace {
@@ -12,20 +13,8 @@ namespace fs = std::filesystem;
 namespace vt = hzdhlip::viz::test;
 using vt::ScratchDir;
 
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs the built tool with `env_prefix` (e.g. "env -u DISPLAY"); stdout and stderr kept.
-RunResult runTool(const std::string& args, const std::string& env_prefix = "") {
-  ScratchDir tmp;
-  const auto err_file = tmp / "stderr";
-  RunResult r;
-  r.out = vt::capture(env_prefix + " " + HZDHLIP_CLI + " " + args + " 2>" + vt::quoteShell(err_file), &r.code);
-  r.err = vt::readAll(err_file);
-  return r;
-}
+using RunResult = hzdhlip::test::CliResult;
+using hzdhlip::test::runTool;
 
 fs::path writeScenario(const ScratchDir& dir, const std::string& yaml) {
   const fs::path f = dir / "scenario.yaml";
@@ -160,7 +149,7 @@ TEST(CliSim, ViewWalksWithTheController) {
   ASSERT_EQ(fwd.code, 0) << fwd.err;
   const auto j = nlohmann::json::parse(fwd.out);
   EXPECT_FALSE(j["fell"].get<bool>()) << j.dump();
-  EXPECT_GE(j["sim_time"].get<double>(), 3.0);
+  EXPECT_NEAR(j["sim_time"].get<double>(), 3.0, 1e-6);  // --duration ends there exactly
   EXPECT_GE(j["steps"].get<int>(), 10);
   EXPECT_GT(j["torso"][0].get<double>(), 0.5) << "walked forward under the scenario's command";
   const RunResult place = runTool("view --duration 1.5 --json --width 320 --height 240");

@@ -1,7 +1,12 @@
-// `hzdhlip plot` and `hzdhlip view` as a user runs them: files and JSON, exit codes, and
-// the error without a display.
+// `hzdhlip plot` and `hzdhlip view` as a user runs them: files and JSON, exit codes, the
+// error without a display, and view in a scenario's world (pushes, terrain).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "../app/cli_run.hpp"
+#include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/terrain/terrain.hpp"
 #include "viz_test_util.hpp"
 
 namespace hzdhlip::viz {
@@ -9,22 +14,8 @@ namespace {
 
 using test::ScratchDir;
 
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs the built tool with `env_prefix` (e.g. "env -u DISPLAY"); stdout and stderr kept.
-RunResult runTool(const std::string& args, const std::string& env_prefix = "") {
-  ScratchDir tmp;
-  const auto err_file = tmp / "stderr";
-  RunResult r;
-  r.out = test::capture(env_prefix + " " + HZDHLIP_CLI + " " + args + " 2>" +
-                            test::quoteShell(err_file),
-                        &r.code);
-  r.err = test::readAll(err_file);
-  return r;
-}
+using RunResult = hzdhlip::test::CliResult;
+using hzdhlip::test::runTool;
 
 TEST(VizCli, PlotGaitWritesFiguresAndListsThem) {
   ScratchDir dir;
@@ -70,6 +61,56 @@ TEST(VizCli, ViewRunsUnderXvfb) {
   if (!test::ensureXDisplay()) GTEST_SKIP() << "Xvfb is not installed";
   const RunResult r = runTool("view --duration 0.3 --width 480 --height 360");
   EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// A scenario's pushes act in the viewer at their times: 150 N to the left over
+// [1.0, 1.1) s makes the torso move left at the end of the push; without it, it does not.
+// --duration ends at exactly that time (the last physics step reaches it).
+TEST(VizCli, ViewAppliesTheScenariosPushes) {
+  if (!test::ensureXDisplay()) GTEST_SKIP() << "Xvfb is not installed";
+  ScratchDir dir;
+  const std::string walk = "duration: 5.0\ncommand:\n  - [0.0, 0.0, 0.0, 0.0]\n";
+  { std::ofstream(dir / "push.yaml") << walk << "pushes:\n  - {t: 1.0, force: [0, 150, 0], duration: 0.1}\n"; }
+  { std::ofstream(dir / "none.yaml") << walk; }
+  auto view = [&](const std::string& file) {
+    const RunResult r = runTool("view " + test::quoteShell(dir / file) + " --duration 1.1 --json --width 320 --height 240");
+    EXPECT_EQ(r.code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto push = view("push.yaml"), none = view("none.yaml");
+  for (const auto* j : {&push, &none}) {
+    EXPECT_FALSE((*j)["fell"].get<bool>()) << j->dump();
+    EXPECT_NEAR((*j)["sim_time"].get<double>(), 1.1, 1e-6);
+    EXPECT_EQ((*j)["terrain"]["type"], "flat");
+    EXPECT_EQ((*j)["terrain"]["geoms"], 0);
+  }
+  EXPECT_EQ(push["pushes_applied"], 1);
+  EXPECT_NEAR(push["push_impulse"][1].get<double>(), 15.0, 1e-6);  // 150 N for 0.1 s
+  EXPECT_EQ(none["pushes_applied"], 0);
+  EXPECT_EQ(none["push_impulse"][1].get<double>(), 0.0);
+  const double vy_push = push["torso_velocity"][1].get<double>(), vy_none = none["torso_velocity"][1].get<double>();
+  EXPECT_GT(vy_push - vy_none, 0.3) << "torso vy " << vy_push << " m/s with the push, " << vy_none << " without";
+}
+
+// The viewer walks on the scenario's terrain (the mats are in its model) with its model
+// mismatch (masses, actuator delay).
+TEST(VizCli, ViewBuildsTheScenariosTerrain) {
+  if (!test::ensureXDisplay()) GTEST_SKIP() << "Xvfb is not installed";
+  ScratchDir dir;
+  const std::string yaml =
+      "duration: 5.0\n"
+      "terrain: {type: rough, max_height: 0.02, mat_thickness: [0.01, 0.02], region_x: [0.5, 2.0]}\n"
+      "mismatch: {mass_scale: 1.02, actuator_delay: 0.002}\n";
+  { std::ofstream(dir / "rough.yaml") << yaml; }
+  const auto mats = generateTerrain(sim::parseScenario(yaml, "rough.yaml").terrain_spec).size();
+  ASSERT_GT(mats, 5u);
+  const RunResult r = runTool("view " + test::quoteShell(dir / "rough.yaml") + " --duration 0.5 --json --width 320 --height 240");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["terrain"]["type"], "rough");
+  EXPECT_EQ(j["terrain"]["geoms"].get<std::size_t>(), mats);
+  EXPECT_FALSE(j["fell"].get<bool>()) << j.dump();
+  EXPECT_NEAR(j["sim_time"].get<double>(), 0.5, 1e-6);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/files.hpp"
 #include "hzdhlip/viz/plots.hpp"
 #include "viz_test_util.hpp"
 
@@ -131,6 +132,36 @@ TEST(VizPhase, SplitStepsAndNominalOrbit) {
   Gait none = g;
   none.com.resize(0, 0);
   EXPECT_THROW(nominalOrbit(none), InputError);
+}
+
+// The orbit is labelled by what made the gait: the synthetic stand-in is not called HZD.
+TEST(VizPhase, NominalOrbitIsLabelledByTheGaitsOrigin) {
+  Gait g = test::syntheticGait();  // solver.status "synthetic", as control/gait_synth writes
+  EXPECT_EQ(gaitOrigin(g), "synthetic");
+  NominalOrbit o = nominalOrbit(g);
+  EXPECT_EQ(o.x[0].name, "synthetic gait");
+  EXPECT_EQ(o.y[0].name, "synthetic, left stance");
+  EXPECT_EQ(o.y[1].name, "synthetic, right stance");
+  Gait hzd = g;
+  hzd.solver.status = "Solve_Succeeded";  // IPOPT's status, as the HZD optimiser writes
+  EXPECT_EQ(gaitOrigin(hzd), "HZD");
+  EXPECT_EQ(nominalOrbit(hzd).x[0].name, "HZD gait");
+  // A blend says "interpolated": the caller names the library's origin instead.
+  GaitLibrary lib{"adam", {g, g}};
+  lib.gaits[1].vx = 0.5;
+  EXPECT_EQ(libraryOrigin(lib), "synthetic");
+  const Gait blend = interpolate(lib, 0.4);
+  EXPECT_EQ(gaitOrigin(blend), "blended");
+  EXPECT_EQ(nominalOrbit(blend, libraryOrigin(lib)).x[0].name, "synthetic gait");
+  EXPECT_EQ(nominalOrbit(blend).x[0].name, "blended gait");
+  lib.gaits[1].solver.status = "Solve_Succeeded";
+  EXPECT_EQ(libraryOrigin(lib), "mixed");
+  EXPECT_EQ(libraryOrigin(GaitLibrary{}), "");
+  Gait unknown = g;
+  unknown.solver.status.clear();
+  EXPECT_EQ(nominalOrbit(unknown).x[0].name, "nominal gait");
+  // The bundled synthetic library (made by hzdhlip synth-library) is labelled as such.
+  EXPECT_EQ(libraryOrigin(loadGaitLibrary(dataDir() / "gaits" / "synthetic_library.yaml")), "synthetic");
 }
 
 // The phase portrait of a robot converging onto the nominal orbit.

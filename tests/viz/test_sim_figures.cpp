@@ -1,8 +1,10 @@
 // The figures of a walking run from its CSV log (viz::writeSimFigures) on short real runs:
-// 3 s of walking in place, and 3.5 s with a lateral push at 1.5 s.
+// 3 s of walking in place, 3.5 s with a lateral push at 1.5 s, and 9 s across a low pile of
+// mats.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
@@ -111,15 +113,61 @@ TEST(VizSimFigures, PushRunAddsPushRecovery) {
   for (const auto& f : files) expectFigure(f);
 }
 
-TEST(VizSimFigures, TerrainTrackingForNonFlatTerrain) {
+// A real crossing: 0.3 m/s over a low pile of mats (at most 2 cm, between x = 0.5 and 2 m;
+// the 2-4 cm default mats would not fit under 2 cm), 9 s.
+const SimRun& roughRun() {
+  static const SimRun r(
+      "duration: 9.0\ncommand:\n  - [0.0, 0.0, 0.0, 0.0]\n  - [1.0, 0.3, 0.0, 0.0]\n"
+      "terrain: {type: rough, max_height: 0.02, mat_thickness: [0.01, 0.02], region_x: [0.5, 2.0]}\n");
+  return r;
+}
+
+// A column of the simulator's CSV log by name.
+std::vector<double> logColumn(const fs::path& csv, const std::string& name) {
+  std::ifstream in(csv);
+  std::string line, field;
+  std::getline(in, line);
+  std::stringstream header(line);
+  int index = -1;
+  for (int i = 0; std::getline(header, field, ','); ++i) {
+    if (field == name) index = i;
+  }
+  std::vector<double> v;
+  if (index < 0) return v;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    for (int i = 0; std::getline(row, field, ','); ++i) {
+      if (i == index) v.push_back(std::stod(field));
+    }
+  }
+  return v;
+}
+
+TEST(VizSimFigures, TerrainTrackingFromARealCrossing) {
+  const SimRun& run = roughRun();
+  ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
+  // The robot stood on the mats and walked past them: stance feet above 5 mm, and the last
+  // stance foot beyond x = 2 m (where the last mat centres are).
+  const auto foot_x = logColumn(run.log, "stance_foot_x"), foot_z = logColumn(run.log, "stance_foot_z");
+  ASSERT_EQ(foot_z.size(), foot_x.size());
+  ASSERT_FALSE(foot_z.empty());
+  const SimLog log = readSimLog(run.log);
+  ASSERT_EQ(log.stance_foot_z, foot_z);
+  int on_mats = 0;
+  const Touchdowns td = touchdowns(log);
+  std::size_t i = 0;
+  for (double t : td.t) {
+    while (i + 1 < log.size() && log.t[i] < t + 0.02) ++i;  // shortly after the touchdown
+    if (foot_z[i] > 0.005) ++on_mats;
+  }
+  EXPECT_GE(on_mats, 5) << "touchdowns on the mats";
+  EXPECT_GT(foot_x.back(), 2.0) << "walked across the pile";
   ScratchDir out;
-  const fs::path scenario = out / "rough.yaml";
-  { std::ofstream(scenario) << "duration: 3.0\nterrain: {type: rough, height: 0.02}\n"; }
-  EXPECT_EQ(scenarioTerrainType(scenario), "rough");
-  const auto files = writeSimFigures(out / "plots", walkRun().log, setup().library, scenario);
+  const auto files = writeSimFigures(out / "plots", run.log, setup().library, run.scenario);
   ASSERT_EQ(names(files),
             (std::vector<std::string>{"phase_portrait.png", "velocity_tracking.png", "terrain_tracking.png"}));
-  expectFigure(files.back());
+  for (const auto& f : files) expectFigure(f);
+  EXPECT_GT(test::pngInfo(files.back()).height, 1000);  // three panels: vx, vy, stance foot height
 }
 
 TEST(VizSimFigures, TerrainTypeFromTheScenarioFile) {

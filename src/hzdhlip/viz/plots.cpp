@@ -404,7 +404,28 @@ std::vector<Series> splitSteps(const std::vector<double>& p, const std::vector<d
   return steps;
 }
 
-NominalOrbit nominalOrbit(const Gait& gait) {
+std::string gaitOrigin(const Gait& gait) {
+  const std::string& status = gait.solver.status;
+  if (status.empty()) return "";
+  if (status == "synthetic") return "synthetic";
+  if (status == "interpolated") return "blended";
+  return "HZD";
+}
+
+std::string libraryOrigin(const GaitLibrary& library) {
+  std::string origin;
+  for (std::size_t i = 0; i < library.gaits.size(); ++i) {
+    const std::string o = gaitOrigin(library.gaits[i]);
+    if (i == 0) {
+      origin = o;
+    } else if (o != origin) {
+      return "mixed";
+    }
+  }
+  return origin;
+}
+
+NominalOrbit nominalOrbit(const Gait& gait, const std::string& origin) {
   if (gait.com.rows() == 0 || gait.com_vel.rows() == 0 || gait.com.cols() < 2 ||
       gait.com_vel.cols() < 2) {
     throw InputError("nominalOrbit: the gait has no com / com_vel node trajectories");
@@ -413,9 +434,11 @@ NominalOrbit nominalOrbit(const Gait& gait) {
                 static_cast<std::size_t>(gait.com_vel.rows()));
   NominalOrbit o;
   const std::string other = gait.stance == "left" ? "right" : "left";
-  o.x.push_back({"HZD gait", column(gait.com, 0), column(gait.com_vel, 0)});
-  Series y{"HZD, " + gait.stance + " stance", column(gait.com, 1), column(gait.com_vel, 1)};
-  Series ym{"HZD, " + other + " stance", y.x, y.y};
+  std::string label = origin.empty() ? gaitOrigin(gait) : origin;
+  if (label.empty()) label = "nominal";
+  o.x.push_back({label + " gait", column(gait.com, 0), column(gait.com_vel, 0)});
+  Series y{label + ", " + gait.stance + " stance", column(gait.com, 1), column(gait.com_vel, 1)};
+  Series ym{label + ", " + other + " stance", y.x, y.y};
   for (auto& v : ym.x) v = -v;
   for (auto& v : ym.y) v = -v;
   o.y = {y, ym};
@@ -452,15 +475,26 @@ void plotTrackingPanels(const fs::path& file, const std::string& title, const st
 void plotTerrainTracking(const fs::path& file, const std::string& title,
                          const std::vector<double>& t, const std::vector<double>& cmd_vx,
                          const std::vector<double>& vx, const std::vector<double>& cmd_vy,
-                         const std::vector<double>& vy, double window) {
+                         const std::vector<double>& vy, double window,
+                         const std::vector<double>& foot_height) {
   Figure f;
   f.title = title;
   f.width = 1300;
-  f.height = 900;
-  f.rows = 2;
-  f.cols = 1;
   f.panels = {trackingPanel("a) velocity x", "COM velocity x [m/s]", t, cmd_vx, vx, window, "vx"),
               trackingPanel("b) velocity y", "COM velocity y [m/s]", t, cmd_vy, vy, window, "vy")};
+  if (!foot_height.empty()) {
+    checkSameSize("terrain tracking t", t.size(), "foot_height", foot_height.size());
+    Panel h;
+    h.title = "c) terrain under the robot";
+    h.xlabel = "time [s]";
+    h.ylabel = "stance foot height [m]";
+    h.settings = {kKeyOutside, "set lmargin 11"};
+    h.curves.push_back(lineCurve("stance foot z", t, foot_height, lineStyle("black", 2)));
+    f.panels.push_back(h);
+  }
+  f.rows = static_cast<int>(f.panels.size());
+  f.cols = 1;
+  f.height = 150 + 380 * f.rows;
   render(file, f);
 }
 

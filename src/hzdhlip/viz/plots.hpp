@@ -63,14 +63,25 @@ std::vector<Series> splitSteps(const std::vector<double>& p, const std::vector<d
                                const std::vector<int>& step_index, std::size_t last_steps = 0,
                                bool drop_unfinished = true);
 
+// What made a gait, from its solver.status: "synthetic" (the H-LIP-built stand-in of
+// control/gait_synth, status "synthetic"), "blended" (interpolate(), status "interpolated"),
+// "" (no status), else "HZD" (an optimiser's status: "Solve_Succeeded", ...).
+std::string gaitOrigin(const Gait& gait);
+// The origin common to a library's gaits (gaitOrigin); "mixed" when they differ, "" for an
+// empty library.
+std::string libraryOrigin(const GaitLibrary& library);
+
 // The nominal orbit of a gait from its node trajectories com and com_vel (relative to the
-// stance foot): x is one curve; y is the period-2 orbit, the optimised step and its mirror
-// image (p, v) → (−p, −v) for the other stance foot. Throws InputError when the gait has no
+// stance foot): x is one curve; y is the period-2 orbit, the step and its mirror image
+// (p, v) → (−p, −v) for the other stance foot. The legend entries name the gait's origin:
+// "<origin> gait" and "<origin>, left stance" / "<origin>, right stance", with `origin`
+// (e.g. libraryOrigin of the library a blended gait came from) or, when empty,
+// gaitOrigin(gait); "nominal" when neither says. Throws InputError when the gait has no
 // com / com_vel trajectories.
 struct NominalOrbit {
   std::vector<Series> x, y;
 };
-NominalOrbit nominalOrbit(const Gait& gait);
+NominalOrbit nominalOrbit(const Gait& gait, const std::string& origin = "");
 
 // ---------------------------------------------------------------------------------------
 // Velocity tracking (the paper's velocity-tracking and rough-terrain figures).
@@ -93,11 +104,14 @@ void plotTrackingPanels(const std::filesystem::path& file, const std::string& ti
                         const std::vector<double>& t, const std::vector<TrackingPanel>& panels,
                         double window);
 
-// Two panels, x and y velocity tracking, each as in plotVelocityTracking.
+// Two panels, x and y velocity tracking, each as in plotVelocityTracking; with
+// foot_height (one sample per t) a third panel: the world height of the stance foot [m]
+// against time, i.e. the terrain under the robot (mats, steps) as it walks over it.
 void plotTerrainTracking(const std::filesystem::path& file, const std::string& title,
                          const std::vector<double>& t, const std::vector<double>& cmd_vx,
                          const std::vector<double>& vx, const std::vector<double>& cmd_vy,
-                         const std::vector<double>& vy, double window);
+                         const std::vector<double>& vy, double window,
+                         const std::vector<double>& foot_height = {});
 
 // ---------------------------------------------------------------------------------------
 // Push recovery (the paper's push-recovery figure).

@@ -93,6 +93,11 @@ SimLog readSimLog(const fs::path& csv) {
     }
     index[k] = it->second;
   }
+  // Optional columns: read when the log has them.
+  if (const auto it = col.find("stance_foot_z"); it != col.end()) {
+    doubles.push_back({"stance_foot_z", &log.stance_foot_z});
+    index.push_back(it->second);
+  }
   const auto steps_it = col.find("steps");
   if (steps_it == col.end()) throw InputError(csv.string() + ": the CSV log has no column 'steps'");
   const std::size_t steps_col = steps_it->second;
@@ -226,10 +231,13 @@ std::vector<fs::path> writeSimFigures(const fs::path& dir, const fs::path& csv, 
     std::string nominal_note;
     try {
       const Gait gait = interpolate(library, vx_mean);
-      const NominalOrbit orbit = nominalOrbit(gait);
+      // Labelled by what the library is (HZD or the synthetic stand-in), not "blended".
+      const std::string origin = libraryOrigin(library);
+      const NominalOrbit orbit = nominalOrbit(gait, origin);
       px.nominal = orbit.x;
       py.nominal = orbit.y;
-      nominal_note = fmt::format(", nominal orbit of the library gait at vx = {}", speed(gait.vx));
+      nominal_note = fmt::format(", nominal orbit of the {}library gait at vx = {}",
+                                 origin.empty() || origin == "mixed" ? "" : origin + " ", speed(gait.vx));
     } catch (const InputError& e) {
       spdlog::warn("plots: no nominal orbit in the phase portrait: {}", e.what());
     }
@@ -286,7 +294,7 @@ std::vector<fs::path> writeSimFigures(const fs::path& dir, const fs::path& csv, 
   if (terrain != "flat") {
     const fs::path f = dir / "terrain_tracking.png";
     plotTerrainTracking(f, title + ": velocity tracking on " + terrain + " terrain", log.t, log.cmd_vx,
-                        log.com_vx, log.cmd_vy, log.com_vy, window);
+                        log.com_vx, log.cmd_vy, log.com_vy, window, log.stance_foot_z);
     written.push_back(f);
   }
   return written;

@@ -29,12 +29,13 @@ struct SimLog {
   std::vector<double> com_x, com_y, com_vx, com_vy;  // rel. the stance foot, heading frame
   std::vector<double> torso_yaw;                     // [rad]
   std::vector<double> fx, fy, fz;                    // push force [N]
+  std::vector<double> stance_foot_z;                 // world [m]; empty when the log has no such column
   std::size_t size() const { return t.size(); }
 };
 
 // Reads a CSV log. Throws InputError naming the file (and the column or line) when it is
-// missing, lacks one of the columns above, or has a row that is not numbers where they are
-// expected.
+// missing, lacks one of the columns above (stance_foot_z is optional), or has a row that is
+// not numbers where they are expected.
 SimLog readSimLog(const std::filesystem::path& csv);
 
 // The torso's yaw rate [rad/s] per tick: the unwrapped torso_yaw differentiated by central
@@ -65,8 +66,9 @@ struct SimFigureOptions {
 // Writes into `dir` (created if missing) and returns the files written, in this order:
 //   phase_portrait.png     COM x and y relative to the stance foot against their velocities
 //                          over the last options.phase_steps finished steps, with the nominal
-//                          HZD orbit (nominalOrbit) of the library gait blended at the mean
-//                          commanded vx over those steps (interpolate) drawn over them;
+//                          orbit (nominalOrbit) of the library gait blended at the mean
+//                          commanded vx over those steps (interpolate) drawn over them,
+//                          labelled by the library's origin (libraryOrigin: HZD, synthetic);
 //   velocity_tracking.png  three panels against time: forward velocity, lateral velocity and
 //                          yaw rate, each the command, the moving average over one step
 //                          period and its ±1σ band (plotTrackingPanels);
@@ -74,7 +76,9 @@ struct SimFigureOptions {
 //                          the step width at each touchdown from 2 s before the first push to
 //                          4 s after the last, the pushes shaded (plotPushRecovery);
 //   terrain_tracking.png   only when scenarioTerrainType is not "flat": x and y velocity
-//                          tracking (plotTerrainTracking).
+//                          tracking and, when the log has stance_foot_z, the height of the
+//                          stance foot, i.e. of the terrain the robot stands on
+//                          (plotTerrainTracking).
 // `title` prefixes the figure titles (default: the scenario file's stem). Each file is
 // written atomically; an error (InputError) stops at the figure that failed.
 std::vector<std::filesystem::path> writeSimFigures(const std::filesystem::path& dir,

@@ -272,13 +272,19 @@ void runViewer(const mjModel* m, mjData* d, const ViewerCallbacks& callbacks,
     if (!s.paused) {
       const Clock::time_point frame_start = Clock::now();
       const double target = sim0 + std::chrono::duration<double>(frame_start - wall0).count();
-      while (d->time < target && Clock::now() - frame_start < kMaxStepWall) doStep(s);
+      // With max_time the last step is the one that reaches it, so that the run ends in the
+      // same state whatever the frame rate.
+      const bool limited = options.max_time > 0;
+      while (d->time < target && !(limited && d->time >= options.max_time - 1e-9) &&
+             Clock::now() - frame_start < kMaxStepWall) {
+        doStep(s);
+      }
       if (d->time < target) s.resync = true;  // slower than real time
     } else if (s.step_once) {
       doStep(s);
       s.step_once = false;
     }
-    if (options.max_time > 0 && d->time >= options.max_time) break;
+    if (options.max_time > 0 && d->time >= options.max_time - 1e-9) break;
 
     // Draw the scene and the overlay into the window's back buffer.
     mjrRect viewport{0, 0, 0, 0};

@@ -62,7 +62,7 @@ struct ViewerOptions {
   double vx_max = 1.0, vy_max = 0.5, yaw_max = 1.0;      // command bounds (±)
   double push_force = 60;      // [N], as in the paper's push experiment
   double push_duration = 0.1;  // [s]
-  double max_time = 0;         // quit at this simulation time [s]; 0: when the window closes
+  double max_time = 0;         // quit at this simulation time [s] (after the step that reaches it); 0: when the window closes
   bool start_paused = false;
 };
 

@@ -1,0 +1,16 @@
+#include "setup_options.hpp"
+
+namespace hzdhlip::app {
+
+void addSetupOptions(CLI::App& sub, SetupOptions& o) {
+  sub.add_option("--library", o.library, "Gait library (default: the bundled one)");
+  sub.add_option("--model", o.model, "MuJoCo scene (default: the robot file's)");
+  sub.add_option("--robot", o.robot, "Robot file (default: data/models/adam/robot.yaml)");
+  sub.add_option("--controller", o.controller, "Controller config (default: data/control/adam.yaml)");
+}
+
+sim::SimSetup loadSetup(const SetupOptions& o) {
+  return sim::loadSimSetup(o.model, o.robot, o.library, o.controller);
+}
+
+}  // namespace hzdhlip::app
