@@ -58,18 +58,29 @@ RunFn setupEval(CLI::App& sub) {
     const auto outcomes = eval::runAll(specs, o->jobs, run, true);
     const auto cells = eval::summarise(sweep, specs, outcomes);
 
+    const auto groups = eval::summariseGroups(sweep, specs, outcomes);
+
+    std::vector<std::string> names, group_names;
+    for (const auto& a : sweep.axes) names.push_back(a.name);
+    for (const int g : sweep.group_by) group_names.push_back(sweep.axes[static_cast<size_t>(g)].name);
+    auto toJson = [](const std::vector<eval::CellSummary>& rows) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& c : rows) {
+        a.push_back({{"values", c.labels}, {"runs", c.runs}, {"successes", c.successes},
+                     {"success_rate", c.success_rate}, {"falls", c.falls}, {"errors", c.errors},
+                     {"mean_recovery_steps", c.mean_recovery_steps}, {"max_recovery_steps", c.max_recovery_steps}});
+      }
+      return a;
+    };
     nlohmann::json j;
     j["sweep"] = o->sweep;
     j["runs"] = specs.size();
-    std::vector<std::string> names;
-    for (const auto& a : sweep.axes) names.push_back(a.name);
     j["axes"] = names;
-    j["cells"] = nlohmann::json::array();
-    for (const auto& c : cells) {
-      j["cells"].push_back({{"values", c.labels}, {"runs", c.runs}, {"successes", c.successes},
-                            {"success_rate", c.success_rate}, {"falls", c.falls}, {"errors", c.errors},
-                            {"mean_recovery_steps", c.mean_recovery_steps},
-                            {"max_recovery_steps", c.max_recovery_steps}});
+    j["success_steps"] = sweep.success_steps > 0 ? nlohmann::json(sweep.success_steps) : nlohmann::json();
+    j["cells"] = toJson(cells);
+    if (!groups.empty()) {
+      j["group_by"] = group_names;
+      j["groups"] = toJson(groups);
     }
     std::ostringstream csv;
     for (const auto& n : names) csv << n << ",";
@@ -86,17 +97,26 @@ RunFn setupEval(CLI::App& sub) {
     if (o->json) {
       std::cout << j.dump(2) << "\n";
     } else {
-      std::cout << std::left;
-      for (const auto& n : names) std::cout << std::setw(16) << n;
-      std::cout << std::setw(8) << "runs" << std::setw(10) << "success" << std::setw(8) << "falls"
-                << std::setw(12) << "recovery" << "\n";
-      for (const auto& c : cells) {
-        for (const auto& l : c.labels) std::cout << std::setw(16) << l;
-        std::ostringstream rate, rec;
-        rate << std::fixed << std::setprecision(0) << 100 * c.success_rate << "%";
-        rec << std::fixed << std::setprecision(1) << c.mean_recovery_steps << " (max " << c.max_recovery_steps << ")";
-        std::cout << std::setw(8) << c.runs << std::setw(10) << rate.str() << std::setw(8) << c.falls
-                  << std::setw(12) << rec.str() << "\n";
+      auto table = [](const std::vector<std::string>& cols, const std::vector<eval::CellSummary>& rows) {
+        std::cout << std::left;
+        for (const auto& n : cols) std::cout << std::setw(16) << n;
+        std::cout << std::setw(8) << "runs" << std::setw(10) << "success" << std::setw(8) << "falls"
+                  << std::setw(12) << "recovery" << "\n";
+        for (const auto& c : rows) {
+          for (const auto& l : c.labels) std::cout << std::setw(16) << l;
+          std::ostringstream rate, rec;
+          rate << std::fixed << std::setprecision(0) << 100 * c.success_rate << "%";
+          rec << std::fixed << std::setprecision(1) << c.mean_recovery_steps << " (max " << c.max_recovery_steps << ")";
+          std::cout << std::setw(8) << c.runs << std::setw(10) << rate.str() << std::setw(8) << c.falls
+                    << std::setw(12) << rec.str() << "\n";
+        }
+      };
+      table(names, cells);
+      if (!groups.empty()) {
+        std::cout << "\nby " << group_names.front();
+        for (size_t i = 1; i < group_names.size(); ++i) std::cout << ", " << group_names[i];
+        std::cout << " (other axes pooled):\n";
+        table(group_names, groups);
       }
     }
     return kExitOk;

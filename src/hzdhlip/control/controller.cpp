@@ -494,10 +494,13 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   // bump 16 τ² (1 − τ)² (height swing_z_clearance at τ = 1/2, flat at both ends).
   const double bump = 16.0 * tc * tc * (1 - tc) * (1 - tc);
   const double bump_d = tau < 1.0 ? 32.0 * tc * (1 - tc) * (1 - 2 * tc) : 0.0;
+  // Past τ = 1 without a touchdown (a step down), the foot keeps descending at
+  // swing_z_descent_speed until it lands (or max_phase).
+  const double late = std::max(0.0, tau - 1.0) * T;
   const double sz = I.out(kSwingZ, tc) + I.cfg.swing_z_offset + I.cfg.swing_z_end_offset * tc +
-                    I.cfg.swing_z_clearance * bump;
-  const double sz_d = (I.outDot(kSwingZ, tc) + (tau < 1.0 ? I.cfg.swing_z_end_offset : 0.0) +
-                       I.cfg.swing_z_clearance * bump_d) / T;
+                    I.cfg.swing_z_clearance * bump - I.cfg.swing_z_descent_speed * late;
+  const double sz_d = tau < 1.0 ? (I.outDot(kSwingZ, tc) + I.cfg.swing_z_end_offset + I.cfg.swing_z_clearance * bump_d) / T
+                                : -I.cfg.swing_z_descent_speed;
   st.swing_target = {sx.p, sy.p, sz};
 
   // IK targets (world): stance foot pinned where it is, COM x/y where it is.

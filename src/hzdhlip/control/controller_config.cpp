@@ -58,6 +58,7 @@ void ControllerConfig::validate() const {
   require(swing_xy_end_phase > 0 && swing_xy_end_phase <= 1, "swing_xy_end_phase", "a number in (0, 1]", swing_xy_end_phase);
   require(min_phase > 0 && min_phase < 1, "min_phase", "a number in (0, 1)", min_phase);
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
+  require(swing_z_descent_speed >= 0, "swing_z_descent_speed", "a number >= 0", swing_z_descent_speed);
   require(swing_z_clearance >= 0, "swing_z_clearance", "a number >= 0", swing_z_clearance);
   require(step_time_adaptation >= 0 && step_time_adaptation <= 1, "step_time_adaptation", "a number in [0, 1]",
           step_time_adaptation);
@@ -166,6 +167,7 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       else if (k == "swing_z_offset") c.swing_z_offset = dbl(v, k);
       else if (k == "swing_z_end_offset") c.swing_z_end_offset = dbl(v, k);
       else if (k == "swing_z_clearance") c.swing_z_clearance = dbl(v, k);
+      else if (k == "swing_z_descent_speed") c.swing_z_descent_speed = dbl(v, k);
       else if (k == "step_time_adaptation") c.step_time_adaptation = dbl(v, k);
       else if (k == "torso_pitch_offset") c.torso_pitch_offset = dbl(v, k);
       else if (k == "ik_iterations") {

@@ -60,6 +60,8 @@ struct ControllerConfig {
   double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
   double swing_z_end_offset = 0.0;    // added to swing_z in proportion to τ (the value at τ = 1) [m]
   double swing_z_clearance = 0.0;     // extra swing height 16 τ² (1 − τ)² · this (peak at τ = ½) [m]
+  double swing_z_descent_speed = 0.0; // after τ = 1 without touchdown the swing foot keeps going
+                                      //   down at this speed (a step down) [m/s]
   double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
   // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
   double stance_yaw_feedback = 0.0;   // 0: the stance hip yaw holds its touchdown angle (minus
