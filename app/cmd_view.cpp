@@ -131,7 +131,8 @@ struct WalkingLoop {
       fall_height = scenario->fall_height;
       pushes.emplace(m, *scenario, torso);
     }
-    ctl = std::make_unique<control::Controller>(setup->model, setup->robot, setup->library, setup->controller);
+    ctl = std::make_unique<control::Controller>(setup->model, setup->robot, setup->library,
+                                                scenario ? sim::controllerConfigFor(*setup, *scenario) : setup->controller);
     state.q.resize(setup->model.n);
     state.qd.resize(setup->model.n);
     state.contact_known = true;

@@ -118,7 +118,10 @@ TEST(VizSimFigures, PushRunAddsPushRecovery) {
 const SimRun& roughRun() {
   static const SimRun r(
       "duration: 9.0\ncommand:\n  - [0.0, 0.0, 0.0, 0.0]\n  - [1.0, 0.3, 0.0, 0.0]\n"
-      "terrain: {type: rough, max_height: 0.02, mat_thickness: [0.01, 0.02], region_x: [0.5, 2.0]}\n");
+      "terrain: {type: rough, max_height: 0.02, mat_thickness: [0.01, 0.02], region_x: [0.5, 2.0]}\n"
+      // The settings for unknown terrain (docs/controller.md): without them the HZD gaits'
+      // 4 cm swing catches a mat edge.
+      "controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.3}\n");
   return r;
 }
 

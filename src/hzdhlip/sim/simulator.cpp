@@ -23,6 +23,11 @@ namespace hzdhlip::sim {
 
 std::filesystem::path defaultLibraryPath() { return dataDir() / "gaits" / "adam_library.yaml"; }
 
+control::ControllerConfig controllerConfigFor(const SimSetup& setup, const Scenario& sc) {
+  if (sc.controller_overrides.empty()) return setup.controller;
+  return control::applyControllerConfig(sc.controller_overrides, setup.controller, sc.name + ": controller");
+}
+
 SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesystem::path& robot_file,
                       const std::filesystem::path& library_file, const std::filesystem::path& controller_file) {
   SimSetup s;
@@ -116,11 +121,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     }
   }
 
-  const control::ControllerConfig ctl_cfg =
-      sc.controller_overrides.empty()
-          ? setup.controller
-          : control::applyControllerConfig(sc.controller_overrides, setup.controller, sc.name + ": controller");
-  control::Controller ctl(model, setup.robot, setup.library, ctl_cfg);
+  control::Controller ctl(model, setup.robot, setup.library, controllerConfigFor(setup, sc));
   control::RobotState state;
   state.q.resize(model.n);
   state.qd.resize(model.n);

@@ -33,6 +33,10 @@ struct SimSetup {
 SimSetup loadSimSetup(const std::filesystem::path& model_file, const std::filesystem::path& robot_file,
                       const std::filesystem::path& library_file, const std::filesystem::path& controller_file);
 
+// The controller settings for a scenario: the setup's, with the scenario's `controller:`
+// overrides applied.
+control::ControllerConfig controllerConfigFor(const SimSetup& setup, const Scenario& scenario);
+
 // The bundled HZD gait library of ADAM (data/gaits/adam_library.yaml).
 std::filesystem::path defaultLibraryPath();
 
