@@ -13,6 +13,7 @@
 #include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/dynamics/algorithms.hpp"
 #include "hzdhlip/estimation/sim_estimation.hpp"
+#include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/sim/start.hpp"
 #include "hzdhlip/perturb/perturb.hpp"
 #include "hzdhlip/terrain/terrain.hpp"
@@ -71,13 +72,7 @@ struct MovingAverage {
 SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& opt) {
   // The simulated robot: the scene with the scenario's terrain, and the model mismatch
   // applied. The controller keeps the nominal model (setup.model).
-  MjModelPtr sim_model = sc.terrain_spec.type == TerrainSpec::Type::Flat
-                             ? MjModelPtr(mj_copyModel(nullptr, setup.mj.get()))
-                             : loadSceneWithTerrain(setup.scene_file, sc.terrain_spec);
-  if (sim_model->nq != setup.mj->nq || sim_model->nu != setup.mj->nu) {
-    throw InputError(sc.name + ": the terrain scene does not match the robot model");
-  }
-  if (sc.mismatch.any()) applyMismatch(sim_model.get(), setup.robot, sc.mismatch);
+  MjModelPtr sim_model = scenarioModel(setup, sc);
   const mjModel* m = sim_model.get();
   const dyn::Model& model = setup.model;
   MjDataPtr dptr = makeData(m);
@@ -104,22 +99,14 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
   }
   if (base_qadr < 0) throw InputError("simulate: the model has no floating base (free joint)");
   startStanding(m, d, model, setup.robot, setup.library.gaits.front().z0);
-  int foot_site[2], foot_geom[2];
+  int foot_geom[2];
   for (int s = 0; s < 2; ++s) {
     const auto& f = setup.robot.foot(static_cast<Side>(s));
-    foot_site[s] = mj_name2id(m, mjOBJ_SITE, f.site.c_str());
     foot_geom[s] = mj_name2id(m, mjOBJ_GEOM, f.geom.c_str());
   }
   const int torso = mj_name2id(m, mjOBJ_BODY, setup.robot.torso_body.c_str());
   if (torso < 0) throw InputError(setup.robot.file.string() + ": torso body '" + setup.robot.torso_body + "' not in the model");
-  std::vector<int> push_body(sc.pushes.size(), torso);
-  for (size_t i = 0; i < sc.pushes.size(); ++i) {
-    if (sc.pushes[i].body.empty()) continue;
-    push_body[i] = mj_name2id(m, mjOBJ_BODY, sc.pushes[i].body.c_str());
-    if (push_body[i] < 0) {
-      throw InputError(sc.name + ": key 'pushes[" + std::to_string(i) + "].body': no body '" + sc.pushes[i].body + "'");
-    }
-  }
+  const ScenarioPushes pushes(m, sc, torso);
 
   control::Controller ctl(model, setup.robot, setup.library, controllerConfigFor(setup, sc));
   control::RobotState state;
@@ -234,19 +221,12 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     for (int a = 0; a < m->nu; ++a) d->ctrl[a] = applied[a];
 
     // Pushes (world-frame force at the body's COM).
-    Eigen::Vector3d fsum = Eigen::Vector3d::Zero();
-    for (int b = 0; b < m->nbody; ++b) for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * b + k] = 0;
-    for (size_t i = 0; i < sc.pushes.size(); ++i) {
-      const Push& p = sc.pushes[i];
-      if (d->time >= p.t - 1e-9 && d->time < p.t + p.duration - 1e-9) {
-        for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * push_body[i] + k] += p.force[k];
-        fsum += p.force;
-        if (push_active != static_cast<int>(i)) {
-          push_active = static_cast<int>(i);
-          push_steps = 0;
-          prev_good = false;
-        }
-      }
+    const Eigen::Vector3d fsum = pushes.apply(m, d, d->time);
+    const int active = pushes.activeAt(d->time);
+    if (active >= 0 && active != push_active) {
+      push_active = active;
+      push_steps = 0;
+      prev_good = false;
     }
 
     // Metrics on the tick's measurements.
