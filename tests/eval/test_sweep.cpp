@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <filesystem>
 
 #include "hzdhlip/eval/sweep.hpp"
+#include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/files.hpp"
 
 namespace hzdhlip::eval {
 namespace {
@@ -118,6 +121,19 @@ TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {
   EXPECT_DOUBLE_EQ(cells[3].success_rate, 0.5);
   EXPECT_DOUBLE_EQ(cells[4].success_rate, 0.0);  // 120 N: falls
   EXPECT_EQ(cells[4].falls, 2);
+}
+
+TEST(Sweep, BundledSweepsLoadAndEveryRunIsAValidScenario) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dataDir() / "sweeps")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Sweep s = loadSweep(e.path());
+    const auto specs = expand(s);
+    EXPECT_FALSE(specs.empty()) << e.path();
+    for (const auto& r : specs) EXPECT_NO_THROW(sim::parseScenario(r.scenario_yaml, r.scenario_name)) << r.scenario_name;
+    ++count;
+  }
+  EXPECT_GE(count, 9);
 }
 
 }  // namespace
