@@ -189,6 +189,16 @@ TEST_P(DynamicsTest, KinematicsAndJacobiansMatchMujoco) {
     comJacobian(model, data, Jc);
     expectNear(Jc, jc * T, 1e-9, "COM Jacobian");
     expectNear(comVelocity(model, data), jc * qvel, 1e-9, "COM velocity");
+    // Angular momentum about the COM: MuJoCo's subtree angular momentum of the world body
+    // (mj_subtreeVel); about another point it shifts by (c - o) x m c_dot.
+    mj_subtreeVel(mj.get(), d.get());
+    const Eigen::Vector3d com = comPosition(model, data);
+    expectNear(angularMomentum(model, data, com), Eigen::Map<Eigen::Vector3d>(d->subtree_angmom), 1e-9,
+               "angular momentum about the COM");
+    const Eigen::Vector3d o(0.3, -0.2, 0.1);
+    const Eigen::Vector3d shifted =
+        Eigen::Map<Eigen::Vector3d>(d->subtree_angmom) + (com - o).cross(model.total_mass * comVelocity(model, data));
+    expectNear(angularMomentum(model, data, o), shifted, 1e-9, "angular momentum about a point");
   }
 }
 

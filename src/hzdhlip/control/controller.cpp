@@ -95,6 +95,7 @@ struct Controller::Impl {
   Eigen::Vector2d swing_start = Eigen::Vector2d::Zero();  // swing foot at step start, heading frame
   double stance_yaw_td = 0;      // stance hip yaw measured at touchdown
   double heading_td = 0;         // heading at touchdown
+  bool use_momentum = false;  // cfg.hlip_velocity == "angular_momentum"
   Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offsets (x; y in left-stance sign, mirrored)
 
   Impl(const dyn::Model& m, const RobotConfig& r, const GaitLibrary& l, const ControllerConfig& c)
@@ -111,6 +112,7 @@ struct Controller::Impl {
 
 void Controller::Impl::build() {
   cfg.validate();
+  use_momentum = cfg.hlip_velocity == "angular_momentum";
   n = model.n;
   nu = model.nu;
   if (lib.gaits.empty()) throw InputError("Controller: the gait library is empty");
@@ -440,6 +442,15 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const Eigen::Matrix2d R = rot2(st.heading), Rt = R.transpose();
   st.com_rel = Rt * (com - p_st).head<2>();
   st.com_vel = Rt * com_v.head<2>();
+  // The velocity the H-LIP regulates: the COM's, or L / (m H) about the stance foot.
+  Eigen::Vector2d v_hlip = st.com_vel;
+  if (I.use_momentum) {
+    const Eigen::Vector3d h = dyn::angularMomentum(I.model, I.data, p_st);
+    const Eigen::Vector2d hh = Rt * h.head<2>();
+    const double mH = I.model.total_mass * std::max(com.z() - p_st.z(), 0.05);
+    v_hlip = {hh.y() / mH, -hh.x() / mH};
+  }
+  st.hlip_vel = v_hlip;
   st.swing_foot.head<2>() = Rt * (p_sw - p_st).head<2>();
   st.swing_foot.z() = p_sw.z() - p_st.z();
 
@@ -460,7 +471,7 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   st.nominal_v = {p1.v, py.v};
   st.step_nominal = {p1.u, py.u};
   for (int d = 0; d < 2; ++d) {
-    const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[d], st.com_vel[d], t_rem);
+    const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[d], v_hlip[d], t_rem);
     st.pre_impact_p[d] = z[0];
     st.pre_impact_v[d] = z[1];
     st.step_raw[d] = Hlip::stepLength(st.step_nominal[d], z, {st.nominal_p[d], st.nominal_v[d]}, K) +

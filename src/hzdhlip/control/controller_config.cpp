@@ -41,6 +41,8 @@ JointGain readGain(const YAML::Node& n, const std::string& where) {
 
 void ControllerConfig::validate() const {
   require(gain == "deadbeat" || gain == "lqr", "gain", "'deadbeat' or 'lqr'", 0);
+  require(hlip_velocity == "com" || hlip_velocity == "angular_momentum", "hlip_velocity",
+          "'com' or 'angular_momentum'", 0);
   require(lqr_R > 0, "lqr.R", "a positive number", lqr_R);
   require(step_filter_time >= 0, "step_filter_time", "a number >= 0", step_filter_time);
   require(step_x_max > 0, "step_x_max", "a positive number", step_x_max);
@@ -129,6 +131,8 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       const YAML::Node& v = kv.second;
       if (k == "gain") {
         c.gain = v.as<std::string>();
+      } else if (k == "hlip_velocity") {
+        c.hlip_velocity = v.as<std::string>();
       } else if (k == "lqr") {
         for (const auto& e : v) {
           const std::string sk = e.first.as<std::string>();

@@ -31,6 +31,10 @@ struct ControllerConfig {
   double step_y_max = 0.35;           //   least / at most this far to its own side [m]
   double step_freeze_phase = 1.0;     // the step length is held from this phase τ on (1: never)
   double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
+  // The velocity in the H-LIP state z_R: "com" (the COM velocity) or "angular_momentum"
+  // (L / (m H): the angular momentum about the stance foot over mass and COM height, the
+  // ALIP's choice: L̇ = m g x holds exactly for a point foot, whatever the limbs do).
+  std::string hlip_velocity = "com";
   // Integral action on the sagittal step law: at every touchdown the step offset grows by
   // step_integral_gain · (actual − nominal pre-impact velocity), the error clipped to ±step_integral_error_max and
   // the offset to ±step_integral_max; ℓ_R gets the offset added. It removes the steady

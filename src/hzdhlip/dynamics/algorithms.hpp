@@ -367,6 +367,24 @@ Vec3<S> comVelocity(const Model& model, const Data<S>& d) {
   return c / S(model.total_mass);
 }
 
+// Angular momentum of the whole robot about the world point `o`, world coordinates (after
+// forwardKinematics and forwardVelocity): Σ_i R_i (I_o,i ω_i + m_i c_i × v_i) + (p_i − o) ×
+// m_i ċ_i, with I_o,i the inertia about link i's origin, c_i its COM (link frame), v_i, ω_i the
+// velocity of its origin and its angular velocity (link frame) and ċ_i its COM's velocity.
+template <typename S>
+Vec3<S> angularMomentum(const Model& model, const Data<S>& d, const Vec3<S>& o) {
+  Vec3<S> h = Vec3<S>::Zero();
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    const Link& l = model.links[i];
+    if (l.mass <= 0) continue;
+    const Vec3<S> c = l.com.cast<S>();
+    const Vec3<S> h_origin = detail::mulConst(l.inertia_origin, d.w[i]) + S(l.mass) * c.cross(d.v[i]);
+    const Vec3<S> p_com_dot = d.R[i] * (d.v[i] + d.w[i].cross(c));
+    h += d.R[i] * h_origin + (d.p[i] - o).cross(S(l.mass) * p_com_dot);
+  }
+  return h;
+}
+
 // Classical COM acceleration (= J_com qdd + Jdot_com qd without gravity).
 template <typename S>
 Vec3<S> comAcceleration(const Model& model, const Data<S>& d) {
