@@ -168,26 +168,35 @@ TEST(ControlController, BlendsTheTwoNearestGaitsAndClamps) {
 
 TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   const auto& a = adam();
-  Controller ctl(a.model, a.robot, a.lib, defaultControllerConfig());
-  RobotState s = standingState(0.3);
-  ctl.reset(s);
-  Eigen::VectorXd tau(a.model.nu);
-  Command cmd{0.3, 0.1, 0.2};
-  ctl.update(s, cmd, tau);  // warm up
-  g_allocs = 0;
-  g_count_allocs = true;
-  for (int k = 1; k <= 300; ++k) {
-    s.t = 0.001 * k;
-    s.contact[1] = k > 200;  // a touchdown on the way
-    ctl.update(s, cmd, tau);
-  }
-  g_count_allocs = false;
-  EXPECT_EQ(g_allocs.load(), 0) << "heap allocations in 300 update() ticks";
-  EXPECT_GE(ctl.status().steps, 1);
-  for (int i = 0; i < a.model.nu; ++i) {
-    EXPECT_TRUE(std::isfinite(tau[i]));
-    EXPECT_LE(std::abs(tau[i]), a.model.torque_limit[i] + 1e-12);
-  }
+  auto check = [&](const ControllerConfig& cfg, const std::string& what) {
+    Controller ctl(a.model, a.robot, a.lib, cfg);
+    RobotState s = standingState(0.3);
+    ctl.reset(s);
+    Eigen::VectorXd tau(a.model.nu);
+    Command cmd{0.3, 0.1, 0.2};
+    ctl.update(s, cmd, tau);  // warm up
+    g_allocs = 0;
+    g_count_allocs = true;
+    for (int k = 1; k <= 300; ++k) {
+      s.t = 0.001 * k;
+      s.contact[1] = k > 290;  // a late touchdown on the way (T = 0.25 s: tau = 1.16)
+      ctl.update(s, cmd, tau);
+    }
+    g_count_allocs = false;
+    EXPECT_EQ(g_allocs.load(), 0) << what << ": heap allocations in 300 update() ticks";
+    EXPECT_GE(ctl.status().steps, 1) << what;
+    for (int i = 0; i < a.model.nu; ++i) {
+      EXPECT_TRUE(std::isfinite(tau[i])) << what;
+      EXPECT_LE(std::abs(tau[i]), a.model.torque_limit[i] + 1e-12) << what;
+    }
+  };
+  check(defaultControllerConfig(), "defaults");
+  // Every option on the tick's path: the angular-momentum velocity, the swing-height terms.
+  ControllerConfig cfg = defaultControllerConfig();
+  cfg.hlip_velocity = "angular_momentum";
+  cfg.swing_z_clearance = 0.03;
+  cfg.swing_z_descent_speed = 0.3;
+  check(cfg, "options");
 }
 
 TEST(ControlController, NonFiniteStateGivesTheSafeStop) {
@@ -231,6 +240,21 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("step_x_max"), std::string::npos) << e.what();
   }
+  try {
+    loadControllerConfig(write("hlip_velocity: momentum\n"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hlip_velocity"), std::string::npos) << e.what();
+  }
+  // The bundled file says what the built-in defaults say (the tuned settings).
+  const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();
+  EXPECT_EQ(f.step_time_adaptation, d.step_time_adaptation);
+  EXPECT_EQ(f.step_integral_gain, d.step_integral_gain);
+  EXPECT_EQ(f.step_integral_gain_y, d.step_integral_gain_y);
+  EXPECT_EQ(f.swing_z_end_offset, d.swing_z_end_offset);
+  EXPECT_EQ(f.step_y_min, d.step_y_min);
+  EXPECT_EQ(f.arm_yaw_gain, d.arm_yaw_gain);
+  EXPECT_EQ(f.hlip_velocity, d.hlip_velocity);
   // The LQR option builds (its closed-loop eigenvalues are checked at construction).
   const auto& a = adam();
   ControllerConfig c = defaultControllerConfig();

@@ -96,6 +96,7 @@ struct Controller::Impl {
   double stance_yaw_td = 0;      // stance hip yaw measured at touchdown
   double heading_td = 0;         // heading at touchdown
   bool use_momentum = false;  // cfg.hlip_velocity == "angular_momentum"
+  bool retime_gain = false;   // deadbeat gain recomputed for the adapted step time
   Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offsets (x; y in left-stance sign, mirrored)
 
   Impl(const dyn::Model& m, const RobotConfig& r, const GaitLibrary& l, const ControllerConfig& c)
@@ -106,13 +107,15 @@ struct Controller::Impl {
   double out(int k, double tau) const { return bezier(coeffs[k], tau); }
   double outDot(int k, double tau) const { return bezierDerivative(coeffs[k], tau, 1); }
   void safe(const RobotState& s, Eigen::Ref<Eigen::VectorXd> torque);
-  void touchdown(double t, double tau, bool by_contact, const Eigen::Vector3d& new_stance_pos, const Eigen::Vector3d& old_stance_pos,
-                 const Eigen::VectorXd& q);
+  // Stance switch at time t and phase tau (by_contact: a touchdown, not the time fallback).
+  void touchdown(double t, double tau, bool by_contact, const Eigen::Vector3d& new_stance_pos,
+                 const Eigen::Vector3d& old_stance_pos, const Eigen::VectorXd& q);
 };
 
 void Controller::Impl::build() {
   cfg.validate();
   use_momentum = cfg.hlip_velocity == "angular_momentum";
+  retime_gain = cfg.step_time_adaptation > 0 && cfg.gain == "deadbeat";
   n = model.n;
   nu = model.nu;
   if (lib.gaits.empty()) throw InputError("Controller: the gait library is empty");
@@ -462,7 +465,7 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   hp.z0 = z0;
   hp.t_ssp = Th;
   const Hlip hl(hp);
-  if (I.cfg.step_time_adaptation > 0 && I.cfg.gain == "deadbeat") K = hl.deadbeatGain();
+  if (I.retime_gain) K = hl.deadbeatGain();
   const double t_rem = Th - (s.t - st.t_step_start);
   const HlipOrbitState p1 = hl.orbitP1(st.gait_vx);
   const HlipP2Orbit p2 = hl.orbitP2(cmd.vy, width);
