@@ -23,3 +23,5 @@ constraint_tolerance: 1.0e-8
 max_violation: 1.0e-6
 lbfgs_memory: 20
 linear_solver: mumps
+warm_mu_init: 1.0e-4
+warm_mu_strategy: adaptive    # or monotone: re-solves from a close gait in a few iterations (docs/hzd.md)
