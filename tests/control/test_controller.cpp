@@ -145,6 +145,20 @@ TEST(ControlController, StepLawActsOnThePredictedPreImpactState) {
   EXPECT_NEAR(st.step_raw.y(), hl.stepFromCurrentState(st.com_rel.y(), st.com_vel.y(), t_rem, p2.left, K), 1e-9);
   // Bounded: the step is within the configured bounds.
   EXPECT_LE(std::abs(st.step.x()), defaultControllerConfig().step_x_max + 1e-12);
+  // A per-plane gain scale multiplies that plane's gain entries, and only that plane's.
+  ControllerConfig scaled = defaultControllerConfig();
+  scaled.gain_scale.row(1) = Eigen::RowVector2d(0.9, 0.8);
+  Controller ctl2(a.model, a.robot, a.lib, scaled);
+  s.t = 0.0;
+  ctl2.reset(s);
+  s.t = 0.05;
+  ctl2.update(s, cmd, tau);
+  const ControllerStatus& st2 = ctl2.status();
+  EXPECT_NEAR(st2.step_raw.x(), expected, 1e-9);
+  EXPECT_NEAR(st2.step_raw.y(),
+              hl.stepFromCurrentState(st2.com_rel.y(), st2.com_vel.y(), t_rem, p2.left,
+                                      K.cwiseProduct(Eigen::RowVector2d(0.9, 0.8))),
+              1e-9);
 }
 
 TEST(ControlController, BlendsTheTwoNearestGaitsAndClamps) {
@@ -246,6 +260,13 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("hlip_velocity"), std::string::npos) << e.what();
   }
+  try {
+    loadControllerConfig(write("gain_scale_y: [1.0]\n"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gain_scale_y"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(loadControllerConfig(write("gain_scale_y: [0.9, 0.8]\n")).gain_scale.row(1), Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).
   const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();
   EXPECT_EQ(f.step_time_adaptation, d.step_time_adaptation);

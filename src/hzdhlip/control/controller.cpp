@@ -477,7 +477,8 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
     const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[d], v_hlip[d], t_rem);
     st.pre_impact_p[d] = z[0];
     st.pre_impact_v[d] = z[1];
-    st.step_raw[d] = Hlip::stepLength(st.step_nominal[d], z, {st.nominal_p[d], st.nominal_v[d]}, K) +
+    st.step_raw[d] = Hlip::stepLength(st.step_nominal[d], z, {st.nominal_p[d], st.nominal_v[d]},
+                                      K.cwiseProduct(I.cfg.gain_scale.row(d))) +
                      (d == 0 ? 1.0 : mir) * I.step_bias[d];
   }
   // Low-pass filter (restarted at each step) and bounds.

@@ -131,6 +131,11 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       const YAML::Node& v = kv.second;
       if (k == "gain") {
         c.gain = v.as<std::string>();
+      } else if (k == "gain_scale_x" || k == "gain_scale_y") {
+        if (!v.IsSequence() || v.size() != 2) throw InputError(key(k) + ": expected [s_p, s_v]");
+        const int row = k == "gain_scale_x" ? 0 : 1;
+        c.gain_scale(row, 0) = dbl(v[0], k);
+        c.gain_scale(row, 1) = dbl(v[1], k);
       } else if (k == "hlip_velocity") {
         c.hlip_velocity = v.as<std::string>();
       } else if (k == "lqr") {

@@ -24,6 +24,8 @@ struct ControllerConfig {
   std::string gain = "deadbeat";      // "deadbeat" or "lqr"
   Eigen::Matrix2d lqr_Q = Eigen::Matrix2d::Identity();
   double lqr_R = 1.0;
+  // Per plane (row 0 sagittal, row 1 frontal), the gain's entries are scaled: K ∘ [s_p, s_v].
+  Eigen::Matrix2d gain_scale = Eigen::Matrix2d::Ones();
   double step_width = -1;             // W [m]; < 0: the gait's step_width
   double step_filter_time = 0.01;     // time constant of the step-length low-pass [s]; 0 = off
   double step_x_max = 0.25;           // |ℓ_x| bound [m]
