@@ -242,30 +242,19 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
     std::ofstream(f) << text;
     return f;
   };
-  try {
-    loadControllerConfig(write("step_wdth: 0.1\n"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("step_wdth"), std::string::npos) << e.what();
-  }
-  try {
-    loadControllerConfig(write("step_x_max: -1\n"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("step_x_max"), std::string::npos) << e.what();
-  }
-  try {
-    loadControllerConfig(write("hlip_velocity: momentum\n"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("hlip_velocity"), std::string::npos) << e.what();
-  }
-  try {
-    loadControllerConfig(write("gain_scale_y: [1.0]\n"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gain_scale_y"), std::string::npos) << e.what();
-  }
+  // A bad key or value is an InputError naming the key.
+  auto expectErrorNaming = [&](const std::string& text, const std::string& key) {
+    try {
+      loadControllerConfig(write(text));
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  expectErrorNaming("step_wdth: 0.1\n", "step_wdth");
+  expectErrorNaming("step_x_max: -1\n", "step_x_max");
+  expectErrorNaming("hlip_velocity: momentum\n", "hlip_velocity");
+  expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
   EXPECT_EQ(loadControllerConfig(write("gain_scale_y: [0.9, 0.8]\n")).gain_scale.row(1), Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).
   const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();
