@@ -45,6 +45,7 @@ RunFn setupEval(CLI::App& sub) {
       const sim::SimResult r = sim::simulate(setup, sc);
       eval::RunOutcome out;
       out.fell = r.fell;
+      out.fall_reason = r.fall_reason;
       out.pushes = static_cast<int>(r.pushes.size());
       for (const auto& p : r.pushes) {
         if (p.recovered) {
@@ -68,7 +69,8 @@ RunFn setupEval(CLI::App& sub) {
       for (const auto& c : rows) {
         a.push_back({{"values", c.labels}, {"runs", c.runs}, {"successes", c.successes},
                      {"success_rate", c.success_rate}, {"falls", c.falls}, {"errors", c.errors},
-                     {"mean_recovery_steps", c.mean_recovery_steps}, {"max_recovery_steps", c.max_recovery_steps}});
+                     {"mean_recovery_steps", c.mean_recovery_steps}, {"max_recovery_steps", c.max_recovery_steps},
+                     {"fall_reasons", c.fall_reasons}});
       }
       return a;
     };
@@ -112,6 +114,16 @@ RunFn setupEval(CLI::App& sub) {
         }
       };
       table(names, cells);
+      bool any_fall = false;
+      for (const auto& c : cells) {
+        for (const auto& r : c.fall_reasons) {
+          if (!any_fall) std::cout << "\nfalls:\n";
+          any_fall = true;
+          std::cout << "  ";
+          for (size_t k = 0; k < c.labels.size(); ++k) std::cout << names[k] << "=" << c.labels[k] << " ";
+          std::cout << r << "\n";
+        }
+      }
       if (!groups.empty()) {
         std::cout << "\nby " << group_names.front();
         for (size_t i = 1; i < group_names.size(); ++i) std::cout << ", " << group_names[i];

@@ -107,6 +107,7 @@ TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {
     RunOutcome o;
     o.pushes = 1;
     o.fell = f > 100;
+    if (o.fell) o.fall_reason = "geom 'shin' touched the ground at t = " + std::to_string(spec.repeat);
     o.recovered = o.fell ? 0 : 1;
     o.max_recovery_steps = static_cast<int>(f / 20);
     return o;
@@ -121,6 +122,10 @@ TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {
   EXPECT_DOUBLE_EQ(cells[3].success_rate, 0.5);
   EXPECT_DOUBLE_EQ(cells[4].success_rate, 0.0);  // 120 N: falls
   EXPECT_EQ(cells[4].falls, 2);
+  // The fall reasons come back through the worker's pipe, one per fallen run.
+  ASSERT_EQ(cells[4].fall_reasons.size(), 2u);
+  EXPECT_EQ(cells[4].fall_reasons[1], "repeat 1: geom 'shin' touched the ground at t = 1");
+  EXPECT_TRUE(cells[0].fall_reasons.empty());
 }
 
 TEST(Sweep, BundledSweepsLoadAndEveryRunIsAValidScenario) {

@@ -62,6 +62,11 @@ void ControllerConfig::validate() const {
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
   require(swing_z_descent_speed >= 0, "swing_z_descent_speed", "a number >= 0", swing_z_descent_speed);
   require(swing_z_clearance >= 0, "swing_z_clearance", "a number >= 0", swing_z_clearance);
+  require(swing_z_hold_gain >= 0, "swing_z_hold_gain", "a number >= 0", swing_z_hold_gain);
+  require(swing_z_hold_deadband >= 0, "swing_z_hold_deadband", "a number >= 0", swing_z_hold_deadband);
+  require(swing_z_hold_start >= 0 && swing_z_hold_start < 1, "swing_z_hold_start", "a number in [0, 1)",
+          swing_z_hold_start);
+  require(swing_z_hold_max >= 0, "swing_z_hold_max", "a number >= 0", swing_z_hold_max);
   require(step_time_adaptation >= 0 && step_time_adaptation <= 1, "step_time_adaptation", "a number in [0, 1]",
           step_time_adaptation);
   require(touchdown_height >= 0, "touchdown_height", "a number >= 0", touchdown_height);
@@ -177,6 +182,10 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       else if (k == "swing_z_end_offset") c.swing_z_end_offset = dbl(v, k);
       else if (k == "swing_z_clearance") c.swing_z_clearance = dbl(v, k);
       else if (k == "swing_z_descent_speed") c.swing_z_descent_speed = dbl(v, k);
+      else if (k == "swing_z_hold_gain") c.swing_z_hold_gain = dbl(v, k);
+      else if (k == "swing_z_hold_deadband") c.swing_z_hold_deadband = dbl(v, k);
+      else if (k == "swing_z_hold_start") c.swing_z_hold_start = dbl(v, k);
+      else if (k == "swing_z_hold_max") c.swing_z_hold_max = dbl(v, k);
       else if (k == "step_time_adaptation") c.step_time_adaptation = dbl(v, k);
       else if (k == "torso_pitch_offset") c.torso_pitch_offset = dbl(v, k);
       else if (k == "ik_iterations") {

@@ -68,6 +68,14 @@ struct ControllerConfig {
   double swing_z_clearance = 0.0;     // extra swing height 16 τ² (1 − τ)² · this (peak at τ = ½) [m]
   double swing_z_descent_speed = 0.0; // after τ = 1 without touchdown the swing foot keeps going
                                       //   down at this speed (a step down) [m/s]
+  // Touchdown hold: from τ = swing_z_hold_start on, the swing foot is raised by
+  // swing_z_hold_gain · (horizontal distance from the foot to its step − swing_z_hold_deadband),
+  // at most swing_z_hold_max, so that a foot still far from its step (a late change of the
+  // step after a push) does not land short of it.
+  double swing_z_hold_gain = 0.0;     // [m/m]; 0: off
+  double swing_z_hold_deadband = 0.02;  // [m]
+  double swing_z_hold_start = 0.5;    // τ from which the hold ramps in (full at swing x/y's end)
+  double swing_z_hold_max = 0.05;     // [m]
   double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
   // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
   double stance_yaw_feedback = 0.0;   // 0: the stance hip yaw holds its touchdown angle (minus

@@ -177,7 +177,7 @@ std::vector<RunSpec> expand(const Sweep& sweep) {
 namespace {
 
 nlohmann::json toJson(const RunOutcome& o) {
-  return {{"ok", o.ok}, {"error", o.error}, {"fell", o.fell}, {"pushes", o.pushes},
+  return {{"ok", o.ok}, {"error", o.error}, {"fell", o.fell}, {"fall_reason", o.fall_reason}, {"pushes", o.pushes},
           {"recovered", o.recovered}, {"max_recovery_steps", o.max_recovery_steps}, {"vx_rmse", o.vx_rmse}};
 }
 
@@ -188,6 +188,7 @@ RunOutcome fromJson(const std::string& text) {
     o.ok = j.at("ok");
     o.error = j.at("error");
     o.fell = j.at("fell");
+    o.fall_reason = j.at("fall_reason");
     o.pushes = j.at("pushes");
     o.recovered = j.at("recovered");
     o.max_recovery_steps = j.at("max_recovery_steps");
@@ -313,7 +314,10 @@ std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSp
     const auto& o = outcomes[i];
     ++c.runs;
     if (!o.ok) ++c.errors;
-    if (o.fell) ++c.falls;
+    if (o.fell) {
+      ++c.falls;
+      c.fall_reasons.push_back("repeat " + std::to_string(specs[i].repeat) + ": " + o.fall_reason);
+    }
     if (o.success(sweep.success_steps)) ++c.successes;
     if (o.ok && o.recovered > 0) {
       recovered_count[c_i] += 1;

@@ -50,6 +50,7 @@ struct RunOutcome {
   bool ok = true;                   // false: the run itself failed (error message)
   std::string error;
   bool fell = false;
+  std::string fall_reason;          // when fell: what touched the ground, and when
   int pushes = 0, recovered = 0;
   int max_recovery_steps = 0;       // over the recovered pushes
   double vx_rmse = 0;
@@ -64,6 +65,7 @@ struct CellSummary {
   double success_rate = 0;
   double mean_recovery_steps = 0;   // over recovered pushes
   int max_recovery_steps = 0;
+  std::vector<std::string> fall_reasons;  // one per fallen run: "repeat R: reason"
 };
 
 Sweep loadSweep(const std::filesystem::path& file);
