@@ -210,7 +210,49 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   cfg.hlip_velocity = "angular_momentum";
   cfg.swing_z_clearance = 0.03;
   cfg.swing_z_descent_speed = 0.3;
+  cfg.swing_z_hold_gain = 0.5;
   check(cfg, "options");
+}
+
+// The touchdown hold raises the swing target by gain · (distance to the step − deadband),
+// ramped in by a smoothstep from swing_z_hold_start to the end of the horizontal swing, and
+// leaves it alone before swing_z_hold_start. Two controllers see the same (standing) state
+// with a forward command, so the foot stays far behind its step.
+TEST(ControlController, TouchdownHoldRaisesTheSwingFootFarFromItsStep) {
+  const auto& a = adam();
+  ControllerConfig off = defaultControllerConfig();
+  off.step_time_adaptation = 0;  // the horizontal swing ends at τ = 1
+  ControllerConfig on = off;
+  on.swing_z_hold_gain = 0.4;
+  on.swing_z_hold_max = 1.0;
+  Controller c0(a.model, a.robot, a.lib, off), c1(a.model, a.robot, a.lib, on);
+  RobotState s = standingState();
+  s.contact[1] = false;  // the swing foot (right, in the first left stance) stays in the air
+  c0.reset(s);
+  c1.reset(s);
+  Eigen::VectorXd tau(a.model.nu);
+  const double T = a.lib.gaits.front().period;
+  int checked = 0;
+  for (int k = 0; k <= 230; ++k) {
+    s.t = 0.001 * k;
+    c0.update(s, {0.4, 0.0, 0.0}, tau);
+    c1.update(s, {0.4, 0.0, 0.0}, tau);
+    const auto& st = c1.status();
+    ASSERT_EQ(st.steps, 0);
+    const double tau_k = s.t / T;
+    const double dz = st.swing_target.z() - c0.status().swing_target.z();
+    if (tau_k <= on.swing_z_hold_start) {
+      EXPECT_EQ(dz, 0.0) << "tau " << tau_k;
+      continue;
+    }
+    const double r = std::min(1.0, (tau_k - on.swing_z_hold_start) / (1.0 - on.swing_z_hold_start));
+    const double dist = (st.step - st.swing_foot.head<2>()).norm();
+    ASSERT_GT(dist, 0.05);
+    EXPECT_NEAR(dz, on.swing_z_hold_gain * (dist - on.swing_z_hold_deadband) * r * r * (3 - 2 * r), 1e-9)
+        << "tau " << tau_k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
 }
 
 TEST(ControlController, NonFiniteStateGivesTheSafeStop) {
@@ -255,6 +297,8 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("step_x_max: -1\n", "step_x_max");
   expectErrorNaming("hlip_velocity: momentum\n", "hlip_velocity");
   expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
+  expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
+  expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");
   EXPECT_EQ(loadControllerConfig(write("gain_scale_y: [0.9, 0.8]\n")).gain_scale.row(1), Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).
   const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();
