@@ -33,6 +33,28 @@ seed: 3
   EXPECT_LT(r.est_orientation_rms, 0.01);
 }
 
+// The fall detector itself: with 5 % of the torque the robot collapses, and the reason names
+// a robot geom on the floor (or the torso height); a hard lateral shove ends on the ground too.
+TEST(SimRobustness, FallsAreDetectedAndNamed) {
+  const SimResult weak = simulate(setup(), parseScenario(R"(
+duration: 3.0
+mismatch: {torque_scale: 0.05}
+)", "weak"));
+  EXPECT_TRUE(weak.fell);
+  EXPECT_LT(weak.sim_time, 2.0);
+  EXPECT_TRUE(weak.fall_reason.find("touched the ground 'floor'") != std::string::npos ||
+              weak.fall_reason.find("torso below") != std::string::npos)
+      << weak.fall_reason;
+  const SimResult shove = simulate(setup(), parseScenario(R"(
+duration: 4.0
+pushes: [{t: 1.0, force: [0, 400, 0], duration: 0.3}]
+)", "shove"));
+  EXPECT_TRUE(shove.fell);
+  EXPECT_GT(shove.sim_time, 1.0);
+  EXPECT_LT(shove.sim_time, 4.0);
+  EXPECT_FALSE(shove.fall_reason.empty());
+}
+
 TEST(SimRobustness, CrossesStepsBlind) {
   const Scenario sc = parseScenario(R"(
 duration: 12.0

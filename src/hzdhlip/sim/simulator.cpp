@@ -132,8 +132,12 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
       const mjContact& c = d->contact[i];
       for (int g : {c.geom1, c.geom2}) {
         if (m->geom_bodyid[g] == 0 || g == foot_geom[0] || g == foot_geom[1]) continue;
+        const int other = g == c.geom1 ? c.geom2 : c.geom1;
         const char* nm = mj_id2name(m, mjOBJ_GEOM, g);
-        res.fall_reason = fmt::format("geom '{}' touched the ground at t = {:.3f} s", nm ? nm : "?", d->time);
+        const char* on = mj_id2name(m, mjOBJ_GEOM, other);
+        res.fall_reason = fmt::format("geom '{}' touched {} '{}' at t = {:.3f} s, at ({:.3f}, {:.3f}, {:.3f}) m",
+                                      nm ? nm : "?", m->geom_bodyid[other] == 0 ? "the ground" : "the robot's", on ? on : "?",
+                                      d->time, c.pos[0], c.pos[1], c.pos[2]);
         return true;
       }
     }
