@@ -178,5 +178,37 @@ TEST(HzdLibrary, SpeedRangeAndOrder) {
   EXPECT_EQ(order[8].index, 0);
 }
 
+// extendLibrary's order, one pick at a time as it runs it (every solve succeeding).
+TEST(HzdLibrary, ExtendOrderIsNearestFirstWithTieBreaks) {
+  // Existing 0.0 … 0.5; new speeds on both sides: 0.6 and -0.1 tie at 0.1 from the existing
+  // gaits: the positive one first; then 0.7 (0.1 from the new 0.6) ties with -0.1: positive.
+  std::vector<double> todo = {-0.2, -0.1, 0.6, 0.7};
+  std::vector<double> available = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+  std::vector<bool> done(todo.size(), false);
+  std::vector<std::pair<double, double>> plan;  // (speed, warm start)
+  for (size_t k = 0; k < todo.size(); ++k) {
+    const ExtendPick p = pickNextSpeed(todo, done, available);
+    ASSERT_GE(p.speed, 0);
+    done[static_cast<size_t>(p.speed)] = true;
+    plan.emplace_back(todo[static_cast<size_t>(p.speed)], available[static_cast<size_t>(p.from)]);
+    available.push_back(todo[static_cast<size_t>(p.speed)]);
+  }
+  const std::vector<std::pair<double, double>> expected = {{0.6, 0.5}, {0.7, 0.6}, {-0.1, 0.0}, {-0.2, -0.1}};
+  ASSERT_EQ(plan.size(), expected.size());
+  for (size_t k = 0; k < plan.size(); ++k) {
+    EXPECT_DOUBLE_EQ(plan[k].first, expected[k].first) << "pick " << k;
+    EXPECT_DOUBLE_EQ(plan[k].second, expected[k].second) << "pick " << k;
+  }
+  // A speed midway between two gaits starts from the one nearer 0; equal |vx|: the smaller
+  // |speed| goes first.
+  const ExtendPick mid = pickNextSpeed({0.25}, {false}, {0.3, 0.2});
+  EXPECT_EQ(mid.from, 1);
+  const ExtendPick sym = pickNextSpeed({0.35, 0.15}, {false, false}, {0.25});
+  EXPECT_EQ(sym.speed, 1);
+  // Nothing left, or nothing to start from.
+  EXPECT_EQ(pickNextSpeed({0.1}, {true}, {0.0}).speed, -1);
+  EXPECT_EQ(pickNextSpeed({0.1}, {false}, {}).speed, -1);
+}
+
 }  // namespace
 }  // namespace hzdhlip::hzd

@@ -170,6 +170,34 @@ void checkLibraryCompatible(const GaitProblem& p, const GaitLibrary& existing) {
   }
 }
 
+ExtendPick pickNextSpeed(const std::vector<double>& todo, const std::vector<bool>& done,
+                         const std::vector<double>& available) {
+  ExtendPick best;
+  double best_d = 1e300;
+  // Nearer first; ties: the positive speed, then the smaller |vx|, then the gait nearer 0
+  // (and the earlier one in `available`).
+  auto better = [&](double d, double v, double w) {
+    if (best.speed < 0) return true;
+    if (d < best_d - 1e-12) return true;
+    if (d > best_d + 1e-12) return false;
+    const double cur_v = todo[static_cast<size_t>(best.speed)], cur_w = available[static_cast<size_t>(best.from)];
+    if ((v > 0) != (cur_v > 0)) return v > 0;
+    if (std::abs(v) != std::abs(cur_v)) return std::abs(v) < std::abs(cur_v);
+    return std::abs(w) < std::abs(cur_w);
+  };
+  for (size_t i = 0; i < todo.size(); ++i) {
+    if (done[i]) continue;
+    for (size_t j = 0; j < available.size(); ++j) {
+      const double d = std::abs(todo[i] - available[j]);
+      if (better(d, todo[i], available[j])) {
+        best_d = d;
+        best = {static_cast<int>(i), static_cast<int>(j)};
+      }
+    }
+  }
+  return best;
+}
+
 LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const GaitLibrary& existing,
                             const std::vector<double>& speeds, const LibraryProgress& progress,
                             const IterationCallback& iteration) {
@@ -205,34 +233,17 @@ LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const G
   std::vector<bool> done(todo.size(), false);
   const int total = static_cast<int>(todo.size());
   for (int position = 0; position < total; ++position) {
-    // The unsolved speed nearest to an available gait, and that gait.
-    int pick = -1, from_existing = -1, from_solved = -1;
-    double best = 1e300;
-    auto better = [&](double d, double v, double w_vx, int cur_pick, double cur_w_vx) {
-      if (cur_pick < 0) return true;
-      const double cur_v = todo[cur_pick];
-      if (d < best - 1e-12) return true;
-      if (d > best + 1e-12) return false;
-      if ((v > 0) != (cur_v > 0)) return v > 0;                              // positive side first
-      if (std::abs(v) != std::abs(cur_v)) return std::abs(v) < std::abs(cur_v);
-      return std::abs(w_vx) < std::abs(cur_w_vx);                           // then the gait nearer 0
-    };
-    double pick_w_vx = 0;
-    for (int i = 0; i < total; ++i) {
-      if (done[i]) continue;
-      for (size_t j = 0; j < existing.gaits.size(); ++j) {
-        const double w = existing.gaits[j].vx, d = std::abs(todo[i] - w);
-        if (better(d, todo[i], w, pick, pick_w_vx)) {
-          best = d, pick = i, from_existing = static_cast<int>(j), from_solved = -1, pick_w_vx = w;
-        }
-      }
-      for (size_t j = 0; j < solved.size(); ++j) {
-        const double w = solved[j].vx, d = std::abs(todo[i] - w);
-        if (better(d, todo[i], w, pick, pick_w_vx)) {
-          best = d, pick = i, from_existing = -1, from_solved = static_cast<int>(j), pick_w_vx = w;
-        }
-      }
-    }
+    // The unsolved speed nearest to an available gait (existing, then newly solved), and that gait.
+    std::vector<double> available;
+    for (const Gait& g : existing.gaits) available.push_back(g.vx);
+    for (const Solved& sv : solved) available.push_back(sv.vx);
+    const ExtendPick next = pickNextSpeed(todo, done, available);
+    if (next.speed < 0) throw SolveError("extendLibrary: no gait to warm-start from");
+    const int pick = next.speed;
+    const int n_existing = static_cast<int>(existing.gaits.size());
+    const int from_existing = next.from < n_existing ? next.from : -1;
+    const int from_solved = next.from >= n_existing ? next.from - n_existing : -1;
+    const double pick_w_vx = available[static_cast<size_t>(next.from)];
     done[pick] = true;
     const GaitProblem& p = *problems[pick];
     LibraryEntry e;

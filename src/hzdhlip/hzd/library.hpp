@@ -56,6 +56,17 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
 // the gait ("gaits[3] (vx = 0.2): ...") and what differs.
 void checkLibraryCompatible(const GaitProblem& problem, const GaitLibrary& existing);
 
+// One step of extendLibrary's order: among the speeds todo[i] not done, the one nearest to
+// an available gait speed (ties: the positive speed, then the smaller |vx|, then the
+// available gait nearer 0), and that gait's index. {-1, -1} when all are done or nothing
+// is available.
+struct ExtendPick {
+  int speed = -1;  // index into todo
+  int from = -1;   // index into available
+};
+ExtendPick pickNextSpeed(const std::vector<double>& todo, const std::vector<bool>& done,
+                         const std::vector<double>& available);
+
 // Extends an existing library (e.g. the bundled one) by further speeds. The gaits of
 // `existing` are kept as they are; a requested speed already in it (within 1e-9) is not
 // solved again (listed in `kept`). The new speeds are solved nearest-first: each time the
