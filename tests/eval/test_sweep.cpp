@@ -44,6 +44,33 @@ TEST(Sweep, ExpandsTheCartesianProductWithSeeds) {
   EXPECT_EQ(s.base["pushes"][0]["force"][1].as<double>(), 60);
 }
 
+// A `seed` axis (e.g. terrain seeds) sets each cell's seed; repeats count up from it.
+TEST(Sweep, SeedAxisSetsTheCellSeed) {
+  const Sweep s = parseSweep(R"(
+scenario: {duration: 1.0, seed: 3}
+repeats: 2
+axes:
+  - {name: seed, key: seed, values: [100, 200]}
+)", "seeds.yaml", ".");
+  const auto specs = expand(s);
+  ASSERT_EQ(specs.size(), 4u);
+  const std::vector<int> expected = {100, 101, 200, 201};
+  for (size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(YAML::Load(specs[i].scenario_yaml)["seed"].as<int>(), expected[i]) << "run " << i;
+  }
+  const Sweep bad = parseSweep(R"(
+scenario: {duration: 1.0}
+axes:
+  - {name: seed, key: seed, values: [abc]}
+)", "bad_seed.yaml", ".");
+  try {
+    expand(bad);
+    ADD_FAILURE() << "no error for seed: abc";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Sweep, BadPathsAndKeysAreErrors) {
   EXPECT_THROW(parseSweep("scenario: {duration: 1}\naxes: [{key: pushes.0.t, values: [1]}]\n", "s", "."), InputError);
   EXPECT_THROW(parseSweep("scenario: {duration: 1}\nbogus: 1\n", "s", "."), InputError);

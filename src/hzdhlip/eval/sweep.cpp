@@ -151,7 +151,6 @@ std::vector<RunSpec> expand(const Sweep& sweep) {
   std::vector<RunSpec> specs;
   size_t cells = 1;
   for (const auto& a : sweep.axes) cells *= a.values.size();
-  const std::uint64_t base_seed = sweep.base["seed"] ? sweep.base["seed"].as<std::uint64_t>() : 0;
   for (size_t c = 0; c < cells; ++c) {
     YAML::Node sc = YAML::Clone(sweep.base);
     std::vector<std::string> labels;
@@ -162,6 +161,13 @@ std::vector<RunSpec> expand(const Sweep& sweep) {
       rest /= a.values.size();
       setPath(sc, a.key, v, sweep.name);
       labels.insert(labels.begin(), label(v));
+    }
+    // The cell's seed (the base scenario's, or a `seed` axis's value), + r for repeat r.
+    std::uint64_t base_seed = 0;
+    try {
+      if (sc["seed"]) base_seed = sc["seed"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw InputError(sweep.name + ": seed: expected an integer >= 0, got '" + label(sc["seed"]) + "'");
     }
     for (int r = 0; r < sweep.repeats; ++r) {
       sc["seed"] = base_seed + static_cast<std::uint64_t>(r);
