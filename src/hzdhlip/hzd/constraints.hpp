@@ -273,6 +273,22 @@ class FrictionConstraint : public AutoDiffBlock<FrictionConstraint> {
   double mu_;
 };
 
+// The feet at a state x = (q, q̇) of one node: positions of both feet and the swing foot's
+// velocity (world frame).
+template <class S>
+struct FeetAt {
+  dyn::Vec3<S> swing, stance, swing_vel;
+  FeetAt(const Biped& b, const dyn::VecX<S>& x) {
+    const int n = b.n();
+    dyn::Data<S> d(b.model);
+    dyn::forwardKinematics(b.model, d, x.segment(0, n));
+    dyn::forwardVelocity(b.model, d, x.segment(n, n));
+    swing = dyn::framePosition(d, b.swing_foot);
+    stance = dyn::framePosition(d, b.stance_foot);
+    swing_vel = dyn::frameVelocity(d, b.swing_foot);
+  }
+};
+
 // Swing foot along the step, node k (relative to the ground and the stance foot):
 //   z_sw                       >= 0, and >= clearance at mid-step (node N)       [m]
 //   ż_sw                       >= 0 at node 0 (the old stance foot lifts off)    [m/s]
@@ -289,15 +305,9 @@ class SwingFootConstraint : public AutoDiffBlock<SwingFootConstraint> {
   }
   template <class S>
   void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
-    const int n = b_.n();
-    dyn::Data<S> d(b_.model);
-    dyn::forwardKinematics(b_.model, d, x.segment(0, n));
-    dyn::forwardVelocity(b_.model, d, x.segment(n, n));
-    const dyn::Vec3<S> psw = dyn::framePosition(d, b_.swing_foot);
-    const dyn::Vec3<S> vsw = dyn::frameVelocity(d, b_.swing_foot);
-    const dyn::Vec3<S> pst = dyn::framePosition(d, b_.stance_foot);
+    const FeetAt<S> f(b_, x);
     g.resize(3);
-    g << psw[2], vsw[2], pst[1] - psw[1];
+    g << f.swing[2], f.swing_vel[2], f.stance[1] - f.swing[1];
   }
 
  private:
@@ -318,14 +328,9 @@ class TouchdownConstraint : public AutoDiffBlock<TouchdownConstraint> {
   }
   template <class S>
   void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
-    const int n = b_.n();
-    dyn::Data<S> d(b_.model);
-    dyn::forwardKinematics(b_.model, d, x.segment(0, n));
-    dyn::forwardVelocity(b_.model, d, x.segment(n, n));
-    const dyn::Vec3<S> psw = dyn::framePosition(d, b_.swing_foot);
-    const dyn::Vec3<S> pst = dyn::framePosition(d, b_.stance_foot);
+    const FeetAt<S> f(b_, x);
     g.resize(4);
-    g << psw[0] - pst[0] - S(sx_), psw[1] - pst[1] - S(sy_), psw[2], dyn::frameVelocity(d, b_.swing_foot)[2];
+    g << f.swing[0] - f.stance[0] - S(sx_), f.swing[1] - f.stance[1] - S(sy_), f.swing[2], f.swing_vel[2];
   }
 
  private:
