@@ -454,38 +454,85 @@ TEST(HzdCli, LibraryInitKeepsTheExistingGaitsAndMergesNewOnes) {
 namespace hzdhlip::hzd {
 namespace {
 
-// The bundled library (data/gaits/adam_library.yaml, built by `hzdhlip library`): it covers
-// -0.3 .. 0.5 m/s in steps of 0.1 (at least; docs/hzd.md), and every gait's pre-impact COM
-// is its H-LIP state.
-TEST(HzdBundledLibrary, CoversTheSpeedsAndMatchesTheHlipStates) {
-  const auto file = dataDir() / "gaits" / "adam_library.yaml";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not built yet";
+// The bundled libraries (built by `hzdhlip library`; docs/hzd.md): the default one (coarse
+// options) and the one at the default resolution (10 intervals, degree 5). Both cover
+// -0.3 .. 0.5 m/s in steps of 0.1 at least. Every gait: the speeds covered, the pre-impact COM on
+// the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at the
+// nodes, and the impact map + relabelling taking the pre-impact state onto node 0.
+struct BundledLibrary {
+  const char* file;
+  int nodes, degree;
+};
+
+class HzdBundledLibrary : public ::testing::TestWithParam<BundledLibrary> {};
+
+// q⁺, q̇⁺ of node 0 from the pre-impact state: the plastic impact of the swing foot
+// (impulse balance with its velocity set to zero) and the left/right relabelling.
+void impactAndRelabel(const Biped& b, const Eigen::VectorXd& q_minus, const Eigen::VectorXd& qd_minus,
+                      Eigen::VectorXd& q0, Eigen::VectorXd& qd0, double& impulse_z) {
+  const int n = b.n();
+  dyn::Data<double> d(b.model);
+  Eigen::MatrixXd D, J, Jr;
+  dyn::massMatrix(b.model, d, q_minus, D);
+  dyn::frameJacobian(b.model, d, b.swing_foot, J, Jr);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  K << D, -J.transpose(), J, Eigen::MatrixXd::Zero(3, 3);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 3);
+  rhs.head(n) = D * qd_minus;
+  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+  impulse_z = sol[n + 2];
+  const Eigen::MatrixXd P = mirrorMatrix(b.model, b.config);
+  q0 = P * q_minus;
+  dyn::forwardKinematics(b.model, d, q0);
+  q0.segment(b.base, 3) -= dyn::framePosition(d, b.stance_foot);
+  qd0 = P * sol.head(n);
+}
+
+TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
+  const BundledLibrary& bl = GetParam();
+  const auto file = dataDir() / "gaits" / bl.file;
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
   const GaitLibrary lib = loadGaitLibrary(file);
   const Biped b = loadBiped(defaultRobotConfigPath());
+  auto mj = loadMujocoModel(b.model_file);
   ASSERT_GE(lib.gaits.size(), 9u);
   EXPECT_LE(lib.gaits.front().vx, -0.3 + 1e-9);
   EXPECT_GE(lib.gaits.back().vx, 0.5 - 1e-9);
   dyn::Data<double> d(b.model);
   for (const Gait& g : lib.gaits) {
+    SCOPED_TRACE(std::string(bl.file) + ", vx " + std::to_string(g.vx));
+    EXPECT_EQ(g.q.rows(), bl.nodes);
+    EXPECT_EQ(static_cast<int>(g.output("com_z").coeffs.size()), bl.degree + 1);
     const double lam = std::sqrt(9.81 / g.z0), T = g.period;
     dyn::forwardKinematics(b.model, d, g.q_minus);
     dyn::forwardVelocity(b.model, d, g.qd_minus);
     const Eigen::Vector3d c = dyn::comPosition(b.model, d) - dyn::framePosition(d, b.stance_foot);
     const Eigen::Vector3d cd = dyn::comVelocity(b.model, d) - dyn::frameVelocity(d, b.stance_foot);
-    EXPECT_NEAR(c.x(), g.vx * T / 2, 1e-6) << "vx " << g.vx;
-    EXPECT_NEAR(cd.x(), lam / std::tanh(lam * T / 2) * g.vx * T / 2, 1e-6) << "vx " << g.vx;
-    EXPECT_NEAR(c.y(), -g.step_width / 2, 1e-6) << "vx " << g.vx;
-    EXPECT_LE(g.solver.constraint_violation, 1e-6) << "vx " << g.vx;
-    EXPECT_LE(g.torque.cwiseAbs().maxCoeff(), 33.5 + 1e-9) << "vx " << g.vx;
+    EXPECT_NEAR(c.x(), g.vx * T / 2, 1e-6);
+    EXPECT_NEAR(cd.x(), lam / std::tanh(lam * T / 2) * g.vx * T / 2, 1e-6);
+    EXPECT_NEAR(c.y(), -g.step_width / 2, 1e-6);
+    EXPECT_LE(g.solver.constraint_violation, 1e-6);
+    EXPECT_LE(g.torque.cwiseAbs().maxCoeff(), 33.5 + 1e-9);
+    for (const auto& jm : b.model.joints) {
+      if (jm.free || !mj->jnt_limited[jm.mj_joint]) continue;
+      EXPECT_GE(g.q.col(jm.q_index).minCoeff(), mj->jnt_range[2 * jm.mj_joint] - 1e-8) << "joint " << jm.mj_joint;
+      EXPECT_LE(g.q.col(jm.q_index).maxCoeff(), mj->jnt_range[2 * jm.mj_joint + 1] + 1e-8) << "joint " << jm.mj_joint;
+    }
+    Eigen::VectorXd q0, qd0;
+    double pz = 0;
+    impactAndRelabel(b, g.q_minus, g.qd_minus, q0, qd0, pz);
+    EXPECT_GE(pz, 0.0) << "the ground pulls at impact";
+    EXPECT_LE((q0 - g.q.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LE((qd0 - g.qd.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-5);
   }
 }
 
 // The swing-progress constraint: every bundled gait's swing_x coefficients move monotonically
 // towards the touchdown point (constant for the in-place gait), so the controller's
 // normalisation by their span (eq:swf_x_modified) stays bounded.
-TEST(HzdBundledLibrary, SwingXIsMonotone) {
-  const auto file = dataDir() / "gaits" / "adam_library.yaml";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not built yet";
+TEST_P(HzdBundledLibrary, SwingXIsMonotone) {
+  const auto file = dataDir() / "gaits" / GetParam().file;
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
   for (const Gait& g : loadGaitLibrary(file).gaits) {
     const auto& c = g.output("swing_x").coeffs;
     for (size_t i = 0; i + 1 < c.size(); ++i) {
@@ -496,6 +543,13 @@ TEST(HzdBundledLibrary, SwingXIsMonotone) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Files, HzdBundledLibrary,
+                         ::testing::Values(BundledLibrary{"adam_library.yaml", 9, 4}),
+                         [](const ::testing::TestParamInfo<BundledLibrary>& i) {
+                           return std::string(i.param.file).find("fine") != std::string::npos ? std::string("Fine")
+                                                                                              : std::string("Default");
+                         });
 
 }  // namespace
 }  // namespace hzdhlip::hzd
