@@ -166,35 +166,44 @@ TEST(HzdSolve, ForwardIntegrationReproducesThePreImpactState) {
   EXPECT_GT((q0 - s.gait.q_minus).cwiseAbs().maxCoeff(), 10 * eq) << "the check cannot tell torques from none";
 }
 
+// q⁺, q̇⁺ of node 0 from the pre-impact state: the plastic impact of the swing foot
+// (impulse balance with its velocity set to zero) and the left/right relabelling.
+void impactAndRelabel(const Biped& b, const Eigen::VectorXd& q_minus, const Eigen::VectorXd& qd_minus,
+                      Eigen::VectorXd& q0, Eigen::VectorXd& qd0, double& impulse_z) {
+  const int n = b.n();
+  dyn::Data<double> d(b.model);
+  Eigen::MatrixXd D, J, Jr;
+  dyn::massMatrix(b.model, d, q_minus, D);
+  dyn::frameJacobian(b.model, d, b.swing_foot, J, Jr);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  K << D, -J.transpose(), J, Eigen::MatrixXd::Zero(3, 3);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 3);
+  rhs.head(n) = D * qd_minus;
+  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+  impulse_z = sol[n + 2];
+  const Eigen::MatrixXd P = mirrorMatrix(b.model, b.config);
+  q0 = P * q_minus;
+  dyn::forwardKinematics(b.model, d, q0);
+  q0.segment(b.base, 3) -= dyn::framePosition(d, b.stance_foot);
+  qd0 = P * sol.head(n);
+}
+
 // (d) Impact map (rigid, plastic: D (q̇⁺ − q̇⁻) = J_swᵀ Λ, J_sw q̇⁺ = 0) then relabelling
 // (mirror, new stance foot to the origin) takes the pre-impact state onto node 0.
 TEST(HzdSolve, ImpactAndRelabellingCloseTheOrbit) {
   const Solved& s = solved();
   ASSERT_TRUE(s.solution.success);
   const Biped& b = s.biped;
-  const int n = b.n();
   dyn::Data<double> d(b.model);
-  Eigen::MatrixXd D, J, Jr;
-  dyn::massMatrix(b.model, d, s.gait.q_minus, D);
-  dyn::frameJacobian(b.model, d, b.swing_foot, J, Jr);
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
-  K << D, -J.transpose(), J, Eigen::MatrixXd::Zero(3, 3);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 3);
-  rhs.head(n) = D * s.gait.qd_minus;
-  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
-  const Eigen::VectorXd qd_plus = sol.head(n);
-  EXPECT_GE(sol[n + 2], 0.0) << "the ground pulls at impact";
+  Eigen::VectorXd q0, qd0;
+  double impulse_z = 0;
+  impactAndRelabel(b, s.gait.q_minus, s.gait.qd_minus, q0, qd0, impulse_z);
+  EXPECT_GE(impulse_z, 0.0) << "the ground pulls at impact";
   // Swing foot on the ground, moving down, at touchdown.
   dyn::forwardKinematics(b.model, d, s.gait.q_minus);
   dyn::forwardVelocity(b.model, d, s.gait.qd_minus);
   EXPECT_NEAR(dyn::framePosition(d, b.swing_foot).z(), 0.0, 1e-6);
   EXPECT_LT(dyn::frameVelocity(d, b.swing_foot).z(), 0.0);
-  // Relabel.
-  const Eigen::MatrixXd P = mirrorMatrix(b.model, b.config);
-  Eigen::VectorXd q0 = P * s.gait.q_minus;
-  dyn::forwardKinematics(b.model, d, q0);
-  q0.segment(b.base, 3) -= dyn::framePosition(d, b.stance_foot);
-  const Eigen::VectorXd qd0 = P * qd_plus;
   EXPECT_LE((q0 - s.gait.q.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LE((qd0 - s.gait.qd.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-5);
   // Step length and width as requested.
@@ -456,37 +465,19 @@ namespace {
 
 // The bundled libraries (built by `hzdhlip library`; docs/hzd.md): the default one (coarse
 // options) and the one at the default resolution (10 intervals, degree 5). Both cover
-// -0.3 .. 0.5 m/s in steps of 0.1 at least. Every gait: the speeds covered, the pre-impact COM on
+// -0.3 .. 0.5 m/s in steps of 0.1 at least. (c) is checked for every gait with RK4 (400
+// steps) from node 0 with the gait's torques: worst over the gaits measured |Δq| 3.4e-2,
+// |Δq̇| 0.81 for the coarse library (the fast gaits; tolerance 0.05, 1.0) and 4.7e-4, 7.3e-3
+// at the default resolution (tolerance 5e-3, 0.05). Every gait: the speeds covered, the pre-impact COM on
 // the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at the
 // nodes, and the impact map + relabelling taking the pre-impact state onto node 0.
 struct BundledLibrary {
   const char* file;
   int nodes, degree;
+  double tol_q, tol_qd;  // (c): RK4 from node 0 with the gait's torques vs the pre-impact state
 };
 
 class HzdBundledLibrary : public ::testing::TestWithParam<BundledLibrary> {};
-
-// q⁺, q̇⁺ of node 0 from the pre-impact state: the plastic impact of the swing foot
-// (impulse balance with its velocity set to zero) and the left/right relabelling.
-void impactAndRelabel(const Biped& b, const Eigen::VectorXd& q_minus, const Eigen::VectorXd& qd_minus,
-                      Eigen::VectorXd& q0, Eigen::VectorXd& qd0, double& impulse_z) {
-  const int n = b.n();
-  dyn::Data<double> d(b.model);
-  Eigen::MatrixXd D, J, Jr;
-  dyn::massMatrix(b.model, d, q_minus, D);
-  dyn::frameJacobian(b.model, d, b.swing_foot, J, Jr);
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
-  K << D, -J.transpose(), J, Eigen::MatrixXd::Zero(3, 3);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 3);
-  rhs.head(n) = D * qd_minus;
-  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
-  impulse_z = sol[n + 2];
-  const Eigen::MatrixXd P = mirrorMatrix(b.model, b.config);
-  q0 = P * q_minus;
-  dyn::forwardKinematics(b.model, d, q0);
-  q0.segment(b.base, 3) -= dyn::framePosition(d, b.stance_foot);
-  qd0 = P * sol.head(n);
-}
 
 TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
   const BundledLibrary& bl = GetParam();
@@ -499,6 +490,7 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
   EXPECT_LE(lib.gaits.front().vx, -0.3 + 1e-9);
   EXPECT_GE(lib.gaits.back().vx, 0.5 - 1e-9);
   dyn::Data<double> d(b.model);
+  double worst_q = 0, worst_qd = 0;
   for (const Gait& g : lib.gaits) {
     SCOPED_TRACE(std::string(bl.file) + ", vx " + std::to_string(g.vx));
     EXPECT_EQ(g.q.rows(), bl.nodes);
@@ -524,7 +516,15 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
     EXPECT_GE(pz, 0.0) << "the ground pulls at impact";
     EXPECT_LE((q0 - g.q.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-6);
     EXPECT_LE((qd0 - g.qd.row(0).transpose()).cwiseAbs().maxCoeff(), 1e-5);
+    const auto [qT, qdT] = integrate(b, g, 400, 1.0);
+    const double eq = (qT - g.q_minus).cwiseAbs().maxCoeff(), ev = (qdT - g.qd_minus).cwiseAbs().maxCoeff();
+    worst_q = std::max(worst_q, eq);
+    worst_qd = std::max(worst_qd, ev);
+    EXPECT_LE(eq, bl.tol_q);
+    EXPECT_LE(ev, bl.tol_qd);
   }
+  std::fprintf(stderr, "[%s] RK4 vs pre-impact state, worst over the gaits: |dq| %.2e, |dqd| %.2e\n", bl.file,
+               worst_q, worst_qd);
 }
 
 // The swing-progress constraint: every bundled gait's swing_x coefficients move monotonically
@@ -545,7 +545,8 @@ TEST_P(HzdBundledLibrary, SwingXIsMonotone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, HzdBundledLibrary,
-                         ::testing::Values(BundledLibrary{"adam_library.yaml", 9, 4}),
+                         ::testing::Values(BundledLibrary{"adam_library.yaml", 9, 4, 0.05, 1.0},
+                                           BundledLibrary{"adam_library_fine.yaml", 21, 5, 5e-3, 0.05}),
                          [](const ::testing::TestParamInfo<BundledLibrary>& i) {
                            return std::string(i.param.file).find("fine") != std::string::npos ? std::string("Fine")
                                                                                               : std::string("Default");
