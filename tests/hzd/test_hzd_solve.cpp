@@ -465,12 +465,13 @@ namespace {
 
 // The bundled libraries (built by `hzdhlip library`; docs/hzd.md): the default one (coarse
 // options) and the one at the default resolution (10 intervals, degree 5). Both cover
-// -0.3 .. 0.5 m/s in steps of 0.1 at least. (c) is checked for every gait with RK4 (400
-// steps) from node 0 with the gait's torques: worst over the gaits measured |Δq| 3.4e-2,
-// |Δq̇| 0.81 for the coarse library (the fast gaits; tolerance 0.05, 1.0) and 4.7e-4, 7.3e-3 up to 0.8 m/s
-// at the default resolution (2.4e-3, 5.1e-2 with 1.2 m/s; tolerance 1e-2, 0.1). Every gait: the speeds covered, the pre-impact COM on
-// the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at the
-// nodes, and the impact map + relabelling taking the pre-impact state onto node 0.
+// -0.3 .. 0.5 m/s in steps of 0.1 at least. Every gait: the speeds covered, the pre-impact COM
+// on the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at
+// the nodes, the impact map + relabelling taking the pre-impact state onto node 0, and (c)
+// RK4 (400 steps) from node 0 with the gait's torques reaching the pre-impact state. Worst
+// over the gaits, measured: |Δq| 3.4e-2, |Δq̇| 0.81 for the coarse library (the fast gaits;
+// tolerance 0.05, 1.0); 2.4e-3, 5.1e-2 at the default resolution (4.7e-4, 7.3e-3 up to
+// 0.8 m/s; tolerance 1e-2, 0.1).
 struct BundledLibrary {
   const char* file;
   int nodes, degree;
