@@ -211,6 +211,8 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   cfg.swing_z_clearance = 0.03;
   cfg.swing_z_descent_speed = 0.3;
   cfg.swing_z_hold_gain = 0.5;
+  cfg.heading_follow = 10.0;
+  cfg.heading_follow_deadband = 0.05;
   check(cfg, "options");
 }
 
@@ -253,6 +255,35 @@ TEST(ControlController, TouchdownHoldRaisesTheSwingFootFarFromItsStep) {
     ++checked;
   }
   EXPECT_GT(checked, 50);
+}
+
+// Heading follow: with the torso held yawed by 0.3 rad, the heading frame converges to the
+// yaw minus the deadband at the set rate, and stays put when the option is off.
+TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
+  const auto& a = adam();
+  ControllerConfig cfg = defaultControllerConfig();
+  cfg.heading_follow = 10.0;
+  cfg.heading_follow_deadband = 0.05;
+  Controller on(a.model, a.robot, a.lib, cfg), off(a.model, a.robot, a.lib, defaultControllerConfig());
+  RobotState s = standingState();
+  on.reset(s);
+  off.reset(s);
+  int base = -1;
+  for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
+  ASSERT_GE(base, 0);
+  s.q[base + 5] = 0.3;  // the torso yawed by a push, held
+  Eigen::VectorXd tau(a.model.nu);
+  s.t = 0.001;
+  on.update(s, {}, tau);
+  off.update(s, {}, tau);
+  EXPECT_NEAR(on.status().heading, 0.01 * (0.3 - 0.05), 1e-12);  // one tick of 1 ms at 10 /s
+  for (int k = 2; k <= 1000; ++k) {
+    s.t = 0.001 * k;
+    on.update(s, {}, tau);
+    off.update(s, {}, tau);
+  }
+  EXPECT_NEAR(on.status().heading, 0.25, 1e-3);  // e^(-10 s^-1 * 1 s) of 0.25 left: 1.1e-5
+  EXPECT_EQ(off.status().heading, 0.0);
 }
 
 TEST(ControlController, NonFiniteStateGivesTheSafeStop) {
@@ -299,6 +330,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
   expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
   expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");
+  expectErrorNaming("heading_follow: -1\n", "heading_follow");
   EXPECT_EQ(loadControllerConfig(write("gain_scale_y: [0.9, 0.8]\n")).gain_scale.row(1), Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).
   const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();

@@ -400,6 +400,13 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const double dt = std::max(0.0, s.t - I.t_prev);
   I.t_prev = s.t;
   st.heading += cmd.yaw_rate * dt;
+  // Heading follow: the heading frame drifts towards the measured torso yaw, so a yaw
+  // disturbance the point feet cannot undo becomes a new walking direction.
+  if (I.cfg.heading_follow > 0) {
+    const double e = wrapAngle(s.q[I.base + 5] - st.heading);
+    const double excess = std::copysign(std::max(0.0, std::abs(e) - I.cfg.heading_follow_deadband), e);
+    st.heading += std::min(1.0, I.cfg.heading_follow * dt) * excess;
+  }
 
   // Gait selection: the convex combination of the two nearest gaits (warn once on clamping).
   double T, z0, width;

@@ -62,6 +62,8 @@ void ControllerConfig::validate() const {
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
   require(swing_z_descent_speed >= 0, "swing_z_descent_speed", "a number >= 0", swing_z_descent_speed);
   require(swing_z_clearance >= 0, "swing_z_clearance", "a number >= 0", swing_z_clearance);
+  require(heading_follow >= 0, "heading_follow", "a number >= 0", heading_follow);
+  require(heading_follow_deadband >= 0, "heading_follow_deadband", "a number >= 0", heading_follow_deadband);
   require(swing_z_hold_gain >= 0, "swing_z_hold_gain", "a number >= 0", swing_z_hold_gain);
   require(swing_z_hold_deadband >= 0, "swing_z_hold_deadband", "a number >= 0", swing_z_hold_deadband);
   require(swing_z_hold_start >= 0 && swing_z_hold_start < 1, "swing_z_hold_start", "a number in [0, 1)",
@@ -182,6 +184,8 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       else if (k == "swing_z_end_offset") c.swing_z_end_offset = dbl(v, k);
       else if (k == "swing_z_clearance") c.swing_z_clearance = dbl(v, k);
       else if (k == "swing_z_descent_speed") c.swing_z_descent_speed = dbl(v, k);
+      else if (k == "heading_follow") c.heading_follow = dbl(v, k);
+      else if (k == "heading_follow_deadband") c.heading_follow_deadband = dbl(v, k);
       else if (k == "swing_z_hold_gain") c.swing_z_hold_gain = dbl(v, k);
       else if (k == "swing_z_hold_deadband") c.swing_z_hold_deadband = dbl(v, k);
       else if (k == "swing_z_hold_start") c.swing_z_hold_start = dbl(v, k);

@@ -99,6 +99,8 @@ struct ControllerConfig {
   double torque_limit = -1;           // [N m]; < 0: the model's actuator bounds
   double safe_damping = 1.0;          // safe stop: τ = −safe_damping q̇ [N m s / rad]
   // --- Command ---------------------------------------------------------------------------
+  double heading_follow = 0.0;        // rate at which the heading frame follows the torso yaw [1/s]; 0: off
+  double heading_follow_deadband = 0.0;  // only the torso yaw error beyond this is followed [rad]
   double yaw_rate_max = 1.0;          // |commanded yaw rate| bound [rad/s]
   double vy_max = 0.4;                // |commanded v_y| bound [m/s]
 
