@@ -520,20 +520,17 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   // swing_z_descent_speed until it lands (or max_phase).
   const double late = std::max(0.0, tau - 1.0) * T;
   double sz = I.out(kSwingZ, tc) + I.cfg.swing_z_offset + I.cfg.swing_z_end_offset * tc +
-                    I.cfg.swing_z_clearance * bump - I.cfg.swing_z_descent_speed * late;
+              I.cfg.swing_z_clearance * bump - I.cfg.swing_z_descent_speed * late;
   const double sz_d = tau < 1.0 ? (I.outDot(kSwingZ, tc) + I.cfg.swing_z_end_offset + I.cfg.swing_z_clearance * bump_d) / T
                                 : -I.cfg.swing_z_descent_speed;
   // Touchdown hold: raise the foot while it is still far from its step late in the swing.
-  double hold = 0.0;
   if (I.cfg.swing_z_hold_gain > 0 && tau > I.cfg.swing_z_hold_start) {
     const double ramp = std::clamp((tau - I.cfg.swing_z_hold_start) / std::max(xy_end - I.cfg.swing_z_hold_start, 1e-3),
                                    0.0, 1.0);
     const double dist = (st.step - st.swing_foot.head<2>()).norm();
-    hold = std::min(I.cfg.swing_z_hold_max,
-                    I.cfg.swing_z_hold_gain * std::max(0.0, dist - I.cfg.swing_z_hold_deadband)) *
-           ramp * ramp * (3 - 2 * ramp);
+    sz += std::min(I.cfg.swing_z_hold_max, I.cfg.swing_z_hold_gain * std::max(0.0, dist - I.cfg.swing_z_hold_deadband)) *
+          ramp * ramp * (3 - 2 * ramp);
   }
-  sz += hold;
   st.swing_target = {sx.p, sy.p, sz};
 
   // IK targets (world): stance foot pinned where it is, COM x/y where it is.
