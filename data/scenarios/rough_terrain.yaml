@@ -3,7 +3,8 @@
 # error-state Kalman filter. The controller is blind to the terrain; for unknown terrain it
 # lifts the swing foot 3 cm higher mid-step, keeps lowering it (0.5 m/s) after the nominal
 # end of the step until it lands (a step down), accepts a touchdown from tau = 0.6 on (a step
-# up), and holds a foot that is still far from its step up (touchdown hold).
+# up), holds a foot that is still far from its step up (touchdown hold), and lets the
+# heading follow a torso yaw the point feet cannot undo (heading follow).
 # NOT yet crossed: see docs/controller.md "Terrain".
 duration: 20.0
 command:
@@ -11,5 +12,6 @@ command:
   - [2.0, 0.2, 0.0, 0.0]
 terrain: {type: rough, max_height: 0.11}
 estimator: kalman
-controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3}
+controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,
+             heading_follow: 10.0, heading_follow_deadband: 0.05}
 seed: 0
