@@ -61,6 +61,7 @@ if(HZDHLIP_BUILD_TESTS)
   file(GLOB_RECURSE HZDHLIP_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(hzdhlip_tests ${HZDHLIP_TEST_SOURCES})
   target_link_libraries(hzdhlip_tests PRIVATE hzdhlip_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(hzdhlip_tests PRIVATE tests)
   target_compile_definitions(hzdhlip_tests PRIVATE
     HZDHLIP_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures"
     HZDHLIP_CLI="$<TARGET_FILE:hzdhlip>")

@@ -2,6 +2,7 @@
 // (MuJoCo's), the H-LIP step law on the predicted pre-impact state, gait blending, the
 // safe stop, and no heap allocation per tick.
 #include <gtest/gtest.h>
+
 #include <mujoco/mujoco.h>
 
 #include <atomic>
@@ -20,6 +21,7 @@
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 // Counting global operator new (this test binary only): lets a test assert that a block of
 // code does not touch the heap.
@@ -317,12 +319,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   };
   // A bad key or value is an InputError naming the key.
   auto expectErrorNaming = [&](const std::string& text, const std::string& key) {
-    try {
-      loadControllerConfig(write(text));
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { loadControllerConfig(write(text)); }, key, text);
   };
   expectErrorNaming("step_wdth: 0.1\n", "step_wdth");
   expectErrorNaming("step_x_max: -1\n", "step_x_max");

@@ -8,6 +8,7 @@
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip::eval {
 namespace {
@@ -63,12 +64,7 @@ scenario: {duration: 1.0}
 axes:
   - {name: seed, key: seed, values: [abc]}
 )", "bad_seed.yaml", ".");
-  try {
-    expand(bad);
-    ADD_FAILURE() << "no error for seed: abc";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { expand(bad); }, "seed", "seed: abc");
 }
 
 TEST(Sweep, BadPathsAndKeysAreErrors) {

@@ -3,6 +3,7 @@
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/perturb/perturb.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip {
 namespace {
@@ -24,12 +25,7 @@ TEST(Perturb, MassFrictionAndTorqueScaling) {
 
 TEST(Perturb, ErrorsNameTheKey) {
   auto expectError = [](const std::string& yaml, const std::string& needle) {
-    try {
-      parseMismatch(YAML::Load(yaml), "s.yaml");
-      FAIL() << yaml;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { parseMismatch(YAML::Load(yaml), "s.yaml"); }, needle, yaml);
   };
   expectError("{mass_scale: -1}", "mismatch.mass_scale");
   expectError("{mass_scale: abc}", "mismatch.mass_scale");

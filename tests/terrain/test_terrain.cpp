@@ -7,6 +7,7 @@
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/terrain/terrain.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip {
 namespace {
@@ -109,12 +110,7 @@ TEST(Terrain, SlopeAndStepsHeights) {
 
 TEST(Terrain, ParseErrorsNameTheKey) {
   auto expectError = [](const std::string& yaml, const std::string& needle) {
-    try {
-      parseTerrain(YAML::Load(yaml), "s.yaml");
-      FAIL() << yaml;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { parseTerrain(YAML::Load(yaml), "s.yaml"); }, needle, yaml);
   };
   expectError("{type: lava}", "terrain.type");
   expectError("{type: rough, max_height: -1}", "terrain.max_height");
