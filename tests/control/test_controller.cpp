@@ -215,6 +215,7 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   cfg.swing_z_hold_gain = 0.5;
   cfg.heading_follow = 10.0;
   cfg.heading_follow_deadband = 0.05;
+  cfg.swing_leg_ik = "measured_base";
   check(cfg, "options");
 }
 
@@ -288,6 +289,80 @@ TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
   EXPECT_EQ(off.status().heading, 0.0);
 }
 
+// swing_leg_ik: measured_base. With the torso rolled by 0.1 rad (a push, say), the swing
+// leg's joint targets put the foot on its world target from the measured base and stance
+// leg, position and velocity; the whole-body IK's targets, which assume the torso at its own
+// target, miss it by about the roll times the leg length.
+TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
+  const auto& a = adam();
+  int base = -1;
+  for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
+  ASSERT_GE(base, 0);
+  ControllerConfig on_cfg = defaultControllerConfig();
+  on_cfg.swing_leg_ik = "measured_base";
+  on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check below)
+  Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, defaultControllerConfig());
+  RobotState s = standingState();
+  s.contact[1] = false;
+  on.reset(s);
+  off.reset(s);
+  s.q[base + 3] = 0.1;   // torso roll
+  s.qd[base + 3] = 0.5;  // and rolling
+  s.qd[base + 0] = 0.2;
+  Eigen::VectorXd tau(a.model.nu);
+  s.t = 0.08;  // mid-swing
+  on.update(s, {0.2, 0.0, 0.0}, tau);
+  off.update(s, {0.2, 0.0, 0.0}, tau);
+  const auto& st = on.status();
+  ASSERT_EQ(st.steps, 0);
+  ASSERT_EQ(st.stance, Side::Left);
+  const double c = std::cos(st.heading), sn = std::sin(st.heading);
+  const Eigen::Vector3d target = st.stance_foot + Eigen::Vector3d(c * st.swing_target.x() - sn * st.swing_target.y(),
+                                                                   sn * st.swing_target.x() + c * st.swing_target.y(),
+                                                                   st.swing_target.z());
+  // The right leg's coordinates (the chain from the right foot to the base).
+  const dyn::Frame& foot = a.model.site(a.robot.foot(Side::Right).site);
+  std::vector<int> leg;
+  for (int i = foot.link; i >= 0; i = a.model.links[i].parent) {
+    if (a.model.links[i].q_index >= base + 6 || a.model.links[i].q_index < base) leg.push_back(a.model.links[i].q_index);
+  }
+  ASSERT_EQ(leg.size(), 4u);
+  dyn::Data<double> d(a.model);
+  auto footWith = [&](const Controller& ctl, Eigen::Vector3d& vel) {
+    Eigen::VectorXd q = s.q, qd = s.qd;
+    for (int k : leg) {
+      q[k] = ctl.targetPositions()[k];
+      qd[k] = ctl.targetVelocities()[k];
+    }
+    dyn::forwardKinematics(a.model, d, q);
+    dyn::forwardVelocity(a.model, d, qd);
+    vel = dyn::frameVelocity(d, foot);
+    return dyn::framePosition(d, foot);
+  };
+  Eigen::Vector3d v_on, v_off;
+  const Eigen::Vector3d p_on = footWith(on, v_on), p_off = footWith(off, v_off);
+  EXPECT_LT((p_on - target).norm(), 1e-4) << p_on.transpose() << " vs " << target.transpose();
+  EXPECT_GT((p_off - target).norm(), 0.01) << "the whole-body targets should miss under a 0.1 rad roll";
+  // Rate: the planned world rate of the swing foot, finite-differenced over one tick of a
+  // third controller fed the same state (the reference moves with time only; the step is
+  // held).
+  Controller fd(a.model, a.robot, a.lib, on_cfg);
+  RobotState s0 = standingState();
+  s0.contact[1] = false;
+  fd.reset(s0);
+  const double h = 1e-4;
+  RobotState s1 = s;
+  s1.t = s.t + h;
+  fd.update(s, {0.2, 0.0, 0.0}, tau);
+  const Eigen::Vector3d t0 = fd.status().swing_target;
+  fd.update(s1, {0.2, 0.0, 0.0}, tau);
+  const Eigen::Vector3d t1 = fd.status().swing_target;
+  const Eigen::Vector3d rate_heading = (t1 - t0) / h;
+  const Eigen::Vector3d rate(c * rate_heading.x() - sn * rate_heading.y(), sn * rate_heading.x() + c * rate_heading.y(),
+                             rate_heading.z());
+  EXPECT_LT((v_on - rate).norm(), 2e-3) << v_on.transpose() << " vs " << rate.transpose();
+}
+
 TEST(ControlController, NonFiniteStateGivesTheSafeStop) {
   const auto& a = adam();
   Controller ctl(a.model, a.robot, a.lib, defaultControllerConfig());
@@ -324,6 +399,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("step_wdth: 0.1\n", "step_wdth");
   expectErrorNaming("step_x_max: -1\n", "step_x_max");
   expectErrorNaming("hlip_velocity: momentum\n", "hlip_velocity");
+  expectErrorNaming("swing_leg_ik: torso\n", "swing_leg_ik");
   expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
   expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
   expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");

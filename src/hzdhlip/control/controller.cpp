@@ -85,6 +85,13 @@ struct Controller::Impl {
   Eigen::VectorXd q_ik, qd_ik, G, zeros, tau_coord;
   Eigen::MatrixXd Jst, Jr;
   const dyn::Frame* foot[2];
+  // Swing-leg re-solve from the measured base (swing_leg_ik: measured_base): per stance
+  // side, the swing leg's coordinates that are not joint tasks of their own.
+  bool swing_from_base = false;
+  std::vector<int> swing_leg[2];
+  Eigen::VectorXd q_sw;
+  Eigen::MatrixXd J_leg;
+  Eigen::Matrix3d leg_normal;
 
   // Walking state.
   ControllerStatus st;
@@ -107,6 +114,9 @@ struct Controller::Impl {
   double out(int k, double tau) const { return bezier(coeffs[k], tau); }
   double outDot(int k, double tau) const { return bezierDerivative(coeffs[k], tau, 1); }
   void safe(const RobotState& s, Eigen::Ref<Eigen::VectorXd> torque);
+  // Re-solves the swing leg's joint targets (q_ik, qd_ik) for the world swing-foot target
+  // and rate from the measured base pose and velocity (swing_leg_ik: measured_base).
+  void swingFromMeasuredBase(const RobotState& s, int side, const Eigen::Vector3d& p_d, const Eigen::Vector3d& v_d);
   // Stance switch at time t and phase tau (by_contact: a touchdown, not the time fallback).
   void touchdown(double t, double tau, bool by_contact, const Eigen::Vector3d& new_stance_pos,
                  const Eigen::Vector3d& old_stance_pos, const Eigen::VectorXd& q);
@@ -254,6 +264,70 @@ void Controller::Impl::build() {
   tau_coord.setZero(n);
   Jst.setZero(3, n);
   Jr.setZero(3, n);
+
+  // The swing leg of each stance side: the coordinates on the chain from the swing foot to
+  // the floating base, less the joint tasks (the hip yaw keeps its own target).
+  swing_from_base = cfg.swing_leg_ik == "measured_base";
+  for (int side = 0; side < 2; ++side) {
+    swing_leg[side].clear();
+    for (int i = foot[1 - side]->link; i >= 0; i = model.links[i].parent) {
+      const int c = model.links[i].q_index;
+      if (c >= base && c < base + 6) continue;
+      bool task = false;
+      for (const auto& t : tasks[side]) task |= t.coord == c;
+      if (!task) swing_leg[side].push_back(c);
+    }
+    if (swing_from_base && swing_leg[side].size() != 3) {
+      throw InputError("Controller: swing_leg_ik: measured_base needs 3 leg joints besides the joint tasks on the " +
+                       std::string(side == 0 ? "right" : "left") + " leg, the model has " +
+                       std::to_string(swing_leg[side].size()));
+    }
+  }
+  q_sw.setZero(n);
+  J_leg.setZero(3, 3);
+}
+
+void Controller::Impl::swingFromMeasuredBase(const RobotState& s, int side, const Eigen::Vector3d& p_d,
+                                            const Eigen::Vector3d& v_d) {
+  const std::vector<int>& leg = swing_leg[side];
+  const dyn::Frame& f = *foot[1 - side];
+  // Measured configuration, the swing leg (and its joint tasks) from the whole-body IK.
+  q_sw = s.q;
+  for (const auto& t : tasks[side]) q_sw[t.coord] = q_ik[t.coord];
+  for (int c : leg) q_sw[c] = q_ik[c];
+  const double mu2 = cfg.ik_damping * cfg.ik_damping;
+  // Newton on the 3 leg joints, from the whole-body solution (a few mm to cm away).
+  for (int it = 0; it < 6; ++it) {
+    dyn::forwardKinematics(model, data, q_sw);
+    const Eigen::Vector3d e = p_d - dyn::framePosition(data, f);
+    if (e.norm() < 1e-6) break;
+    dyn::frameJacobian(model, data, f, Jst, Jr);
+    for (int k = 0; k < 3; ++k) J_leg.col(k) = Jst.col(leg[k]);
+    leg_normal.noalias() = J_leg.transpose() * J_leg;
+    leg_normal.diagonal().array() += mu2;
+    const Eigen::Vector3d dq = leg_normal.ldlt().solve(J_leg.transpose() * e);
+    for (int k = 0; k < 3; ++k) q_sw[leg[k]] += dq[k];
+  }
+  // Velocity: the foot's world rate from the measured base and stance-leg rates.
+  dyn::forwardKinematics(model, data, q_sw);
+  dyn::frameJacobian(model, data, f, Jst, Jr);
+  Eigen::Vector3d v_other = -v_d;
+  for (int c = 0; c < n; ++c) {
+    bool in_leg = false;
+    for (int l : leg) in_leg |= l == c;
+    if (in_leg) continue;
+    bool task = false;
+    for (const auto& t : tasks[side]) task |= t.coord == c;
+    v_other += Jst.col(c) * (task ? qd_ik[c] : s.qd[c]);
+  }
+  for (int k = 0; k < 3; ++k) J_leg.col(k) = Jst.col(leg[k]);
+  leg_normal.noalias() = J_leg.transpose() * J_leg;
+  leg_normal.diagonal().array() += mu2;
+  const Eigen::Vector3d dqd = leg_normal.ldlt().solve(-(J_leg.transpose() * v_other));
+  for (int k = 0; k < 3; ++k) {
+    q_ik[leg[k]] = q_sw[leg[k]];
+    qd_ik[leg[k]] = dqd[k];
+  }
 }
 
 // Blended outputs, period, z0, width and gain at vx (paper IV-B).
@@ -593,6 +667,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const IkResult ik = I.ik[side]->solve(tg, I.q_ik, I.cfg.ik_iterations, I.cfg.ik_damping);
   st.ik_residual = ik.residual;
   I.ik[side]->velocities(I.q_ik, rt, I.qd_ik);
+  if (I.swing_from_base && I.q_ik.allFinite() && I.qd_ik.allFinite()) {
+    I.swingFromMeasuredBase(s, side, tg.swing_foot, rt.swing_foot);
+  }
   if (!I.q_ik.allFinite() || !I.qd_ik.allFinite()) {
     I.safe(s, torque);
     return;

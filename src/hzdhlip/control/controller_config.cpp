@@ -22,6 +22,10 @@ void require(bool ok, const std::string& key, const std::string& what, double go
   if (!ok) throw InputError("controller config: key '" + key + "': expected " + what + ", got " + num(got));
 }
 
+void require(bool ok, const std::string& key, const std::string& what, const std::string& got) {
+  if (!ok) throw InputError("controller config: key '" + key + "': expected " + what + ", got '" + got + "'");
+}
+
 double readDouble(const YAML::Node& n, const std::string& where) {
   try {
     const double x = n.as<double>();
@@ -40,9 +44,11 @@ JointGain readGain(const YAML::Node& n, const std::string& where) {
 }  // namespace
 
 void ControllerConfig::validate() const {
-  require(gain == "deadbeat" || gain == "lqr", "gain", "'deadbeat' or 'lqr'", 0);
+  require(gain == "deadbeat" || gain == "lqr", "gain", "'deadbeat' or 'lqr'", gain);
   require(hlip_velocity == "com" || hlip_velocity == "angular_momentum", "hlip_velocity",
-          "'com' or 'angular_momentum'", 0);
+          "'com' or 'angular_momentum'", hlip_velocity);
+  require(swing_leg_ik == "whole_body" || swing_leg_ik == "measured_base", "swing_leg_ik",
+          "'whole_body' or 'measured_base'", swing_leg_ik);
   require(lqr_R > 0, "lqr.R", "a positive number", lqr_R);
   require(step_filter_time >= 0, "step_filter_time", "a number >= 0", step_filter_time);
   require(step_x_max > 0, "step_x_max", "a positive number", step_x_max);
@@ -145,6 +151,8 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
         c.gain_scale(row, 1) = dbl(v[1], k);
       } else if (k == "hlip_velocity") {
         c.hlip_velocity = v.as<std::string>();
+      } else if (k == "swing_leg_ik") {
+        c.swing_leg_ik = v.as<std::string>();
       } else if (k == "lqr") {
         for (const auto& e : v) {
           const std::string sk = e.first.as<std::string>();

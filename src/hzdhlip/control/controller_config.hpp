@@ -89,6 +89,12 @@ struct ControllerConfig {
   // --- Inverse kinematics ----------------------------------------------------------------
   int ik_iterations = 2;              // Newton iterations per tick (from the measured q)
   double ik_damping = 1e-3;           // μ of the damped least squares
+  // Swing-leg joint targets: "whole_body" (from the whole-body IK, which assumes the torso
+  // at its target orientation) or "measured_base" (the swing leg's joints re-solved so that
+  // the foot reaches its world target from the measured base pose and stance leg, and its
+  // world velocity target from the measured base velocity): a torso tilted by a push then
+  // does not carry the swing foot off its path.
+  std::string swing_leg_ik = "whole_body";
   // --- Joint PD + feedforward ------------------------------------------------------------
   // Gains by joint-name suffix (the part after left_/right_), separately for the stance
   // and the swing leg where that matters; joints not listed use `default_gain`.
