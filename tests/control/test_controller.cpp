@@ -291,44 +291,28 @@ TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
 
 // swing_leg_ik: measured_base. With the torso rolled by 0.1 rad (a push, say), the swing
 // leg's joint targets put the foot on its world target from the measured base and stance
-// leg, position and velocity; the whole-body IK's targets, which assume the torso at its own
-// target, miss it by about the roll times the leg length.
+// leg, and give it the planned rate relative to the stance foot; the whole-body IK's
+// targets, which assume the torso at its own target, miss it by about the roll times the
+// leg length. measured_roll: the same with the base pitch and yaw at the IK's values, so
+// with the torso also yawed the whole-body solution's yaw is kept (the target is met
+// relative to the stance foot, not in the world).
 TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   const auto& a = adam();
   int base = -1;
   for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
   ASSERT_GE(base, 0);
-  ControllerConfig on_cfg = defaultControllerConfig();
-  on_cfg.swing_leg_ik = "measured_base";
-  on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check below)
-  Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, defaultControllerConfig());
-  RobotState s = standingState();
-  s.contact[1] = false;
-  on.reset(s);
-  off.reset(s);
-  s.q[base + 3] = 0.1;   // torso roll
-  s.qd[base + 3] = 0.5;  // and rolling
-  s.qd[base + 0] = 0.2;
-  Eigen::VectorXd tau(a.model.nu);
-  s.t = 0.08;  // mid-swing
-  on.update(s, {0.2, 0.0, 0.0}, tau);
-  off.update(s, {0.2, 0.0, 0.0}, tau);
-  const auto& st = on.status();
-  ASSERT_EQ(st.steps, 0);
-  ASSERT_EQ(st.stance, Side::Left);
-  const double c = std::cos(st.heading), sn = std::sin(st.heading);
-  const Eigen::Vector3d target = st.stance_foot + Eigen::Vector3d(c * st.swing_target.x() - sn * st.swing_target.y(),
-                                                                   sn * st.swing_target.x() + c * st.swing_target.y(),
-                                                                   st.swing_target.z());
-  // The right leg's coordinates (the chain from the right foot to the base).
   const dyn::Frame& foot = a.model.site(a.robot.foot(Side::Right).site);
-  std::vector<int> leg;
+  const dyn::Frame& stance_foot = a.model.site(a.robot.foot(Side::Left).site);
+  std::vector<int> leg;  // the right leg's coordinates (the chain from the right foot to the base)
   for (int i = foot.link; i >= 0; i = a.model.links[i].parent) {
-    if (a.model.links[i].q_index >= base + 6 || a.model.links[i].q_index < base) leg.push_back(a.model.links[i].q_index);
+    const int c = a.model.links[i].q_index;
+    if (c < base || c >= base + 6) leg.push_back(c);
   }
   ASSERT_EQ(leg.size(), 4u);
   dyn::Data<double> d(a.model);
-  auto footWith = [&](const Controller& ctl, Eigen::Vector3d& vel) {
+  // Foot position and velocity relative to the stance foot's, with the leg's targets in the
+  // given state.
+  auto footWith = [&](const Controller& ctl, const RobotState& s, Eigen::Vector3d& rel_pos, Eigen::Vector3d& rel_vel) {
     Eigen::VectorXd q = s.q, qd = s.qd;
     for (int k : leg) {
       q[k] = ctl.targetPositions()[k];
@@ -336,31 +320,89 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     }
     dyn::forwardKinematics(a.model, d, q);
     dyn::forwardVelocity(a.model, d, qd);
-    vel = dyn::frameVelocity(d, foot);
-    return dyn::framePosition(d, foot);
+    rel_pos = dyn::framePosition(d, foot) - dyn::framePosition(d, stance_foot);
+    rel_vel = dyn::frameVelocity(d, foot) - dyn::frameVelocity(d, stance_foot);
   };
-  Eigen::Vector3d v_on, v_off;
-  const Eigen::Vector3d p_on = footWith(on, v_on), p_off = footWith(off, v_off);
-  EXPECT_LT((p_on - target).norm(), 1e-4) << p_on.transpose() << " vs " << target.transpose();
-  EXPECT_GT((p_off - target).norm(), 0.01) << "the whole-body targets should miss under a 0.1 rad roll";
-  // Rate: the planned world rate of the swing foot, finite-differenced over one tick of a
-  // third controller fed the same state (the reference moves with time only; the step is
-  // held).
-  Controller fd(a.model, a.robot, a.lib, on_cfg);
-  RobotState s0 = standingState();
-  s0.contact[1] = false;
-  fd.reset(s0);
-  const double h = 1e-4;
-  RobotState s1 = s;
-  s1.t = s.t + h;
-  fd.update(s, {0.2, 0.0, 0.0}, tau);
-  const Eigen::Vector3d t0 = fd.status().swing_target;
-  fd.update(s1, {0.2, 0.0, 0.0}, tau);
-  const Eigen::Vector3d t1 = fd.status().swing_target;
-  const Eigen::Vector3d rate_heading = (t1 - t0) / h;
-  const Eigen::Vector3d rate(c * rate_heading.x() - sn * rate_heading.y(), sn * rate_heading.x() + c * rate_heading.y(),
-                             rate_heading.z());
-  EXPECT_LT((v_on - rate).norm(), 2e-3) << v_on.transpose() << " vs " << rate.transpose();
+  auto run = [&](const std::string& mode, double yaw, const std::string& what) {
+    ControllerConfig on_cfg = defaultControllerConfig();
+    on_cfg.swing_leg_ik = mode;
+    on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check)
+    Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, defaultControllerConfig());
+    RobotState s = standingState();
+    s.contact[1] = false;
+    on.reset(s);
+    off.reset(s);
+    s.q[base + 3] = 0.1;   // torso roll
+    s.q[base + 5] = yaw;
+    s.qd[base + 3] = 0.5;  // and rolling
+    s.qd[base + 0] = 0.2;
+    Eigen::VectorXd tau(a.model.nu);
+    s.t = 0.08;  // mid-swing
+    on.update(s, {0.2, 0.0, 0.0}, tau);
+    off.update(s, {0.2, 0.0, 0.0}, tau);
+    const auto& st = on.status();
+    ASSERT_EQ(st.steps, 0) << what;
+    ASSERT_EQ(st.stance, Side::Left) << what;
+    const double c = std::cos(st.heading), sn = std::sin(st.heading);
+    auto toWorld = [&](const Eigen::Vector3d& v) {
+      return Eigen::Vector3d(c * v.x() - sn * v.y(), sn * v.x() + c * v.y(), v.z());
+    };
+    Eigen::Vector3d p_on, v_on, p_off, v_off;
+    footWith(on, s, p_on, v_on);
+    footWith(off, s, p_off, v_off);
+    // Where the target is met: in the world from the measured base, or relative to the stance
+    // foot in the configuration with the IK's base pitch and yaw.
+    Eigen::Vector3d target = toWorld(st.swing_target);
+    if (mode == "measured_roll") {
+      Eigen::VectorXd q = s.q;
+      q[base + 4] = on.targetPositions()[base + 4];
+      q[base + 5] = on.targetPositions()[base + 5];
+      for (int k : leg) q[k] = on.targetPositions()[k];
+      dyn::forwardKinematics(a.model, d, q);
+      p_on = dyn::framePosition(d, foot) - dyn::framePosition(d, stance_foot);
+    }
+    EXPECT_LT((p_on - target).norm(), 1e-4) << what << ": " << p_on.transpose() << " vs " << target.transpose();
+    EXPECT_GT((p_off - target).norm(), 0.01) << what << ": the whole-body targets should miss under a 0.1 rad roll";
+    if (mode != "measured_base") return;
+    // Rate: the planned rate, finite-differenced over one tick of a third controller fed the
+    // same state (the reference moves with time only; the step is held).
+    Controller fd(a.model, a.robot, a.lib, on_cfg);
+    RobotState s0 = standingState();
+    s0.contact[1] = false;
+    fd.reset(s0);
+    const double h = 1e-4;
+    RobotState s1 = s;
+    s1.t = s.t + h;
+    fd.update(s, {0.2, 0.0, 0.0}, tau);
+    const Eigen::Vector3d t0 = fd.status().swing_target;
+    fd.update(s1, {0.2, 0.0, 0.0}, tau);
+    const Eigen::Vector3d rate = toWorld((fd.status().swing_target - t0) / h);
+    EXPECT_LT((v_on - rate).norm(), 2e-3) << what << ": " << v_on.transpose() << " vs " << rate.transpose();
+  };
+  run("measured_base", 0.0, "measured_base");
+  run("measured_roll", 0.2, "measured_roll, torso yawed by 0.2 rad");
+
+  // swing_leg_measured_axes: with all weights 0 the whole-body targets come back.
+  ControllerConfig zero = defaultControllerConfig();
+  zero.swing_leg_ik = "measured_base";
+  zero.swing_leg_measured_axes.setZero();
+  ControllerConfig wb = defaultControllerConfig();
+  wb.swing_leg_ik = "whole_body";
+  Controller c0(a.model, a.robot, a.lib, zero), c1(a.model, a.robot, a.lib, wb);
+  RobotState s = standingState();
+  s.contact[1] = false;
+  c0.reset(s);
+  c1.reset(s);
+  s.q[base + 3] = 0.1;
+  s.qd[base + 3] = 0.5;
+  s.t = 0.08;
+  Eigen::VectorXd tau(a.model.nu);
+  c0.update(s, {0.2, 0.0, 0.0}, tau);
+  c1.update(s, {0.2, 0.0, 0.0}, tau);
+  for (int k : leg) {
+    EXPECT_NEAR(c0.targetPositions()[k], c1.targetPositions()[k], 1e-9) << a.model.coordinate_names[k];
+    EXPECT_NEAR(c0.targetVelocities()[k], c1.targetVelocities()[k], 1e-3) << a.model.coordinate_names[k];  // the damping
+  }
 }
 
 TEST(ControlController, NonFiniteStateGivesTheSafeStop) {
@@ -400,6 +442,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("step_x_max: -1\n", "step_x_max");
   expectErrorNaming("hlip_velocity: momentum\n", "hlip_velocity");
   expectErrorNaming("swing_leg_ik: torso\n", "swing_leg_ik");
+  expectErrorNaming("swing_leg_measured_axes: [1, 1]\n", "swing_leg_measured_axes");
   expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
   expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
   expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");

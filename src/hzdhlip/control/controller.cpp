@@ -89,9 +89,11 @@ struct Controller::Impl {
   // side, the swing leg's coordinates that are not joint tasks of their own.
   bool swing_from_base = false;
   std::vector<int> swing_leg[2];
-  Eigen::VectorXd q_sw;
-  Eigen::MatrixXd J_leg;
+  bool swing_measured_axis[3] = {true, true, true};  // base roll, pitch, yaw taken as measured
+  Eigen::VectorXd q_sw, qd_sw;
+  Eigen::MatrixXd J_leg, J_st2;
   Eigen::Matrix3d leg_normal;
+  Eigen::Vector3d leg_rate_wb;
 
   // Walking state.
   ControllerStatus st;
@@ -267,7 +269,11 @@ void Controller::Impl::build() {
 
   // The swing leg of each stance side: the coordinates on the chain from the swing foot to
   // the floating base, less the joint tasks (the hip yaw keeps its own target).
-  swing_from_base = cfg.swing_leg_ik == "measured_base";
+  swing_from_base = cfg.swing_leg_ik != "whole_body";
+  const bool tilt_only = cfg.swing_leg_ik == "measured_tilt", roll_only = cfg.swing_leg_ik == "measured_roll";
+  swing_measured_axis[0] = true;
+  swing_measured_axis[1] = !roll_only;
+  swing_measured_axis[2] = !tilt_only && !roll_only;
   for (int side = 0; side < 2; ++side) {
     swing_leg[side].clear();
     for (int i = foot[1 - side]->link; i >= 0; i = model.links[i].parent) {
@@ -284,46 +290,63 @@ void Controller::Impl::build() {
     }
   }
   q_sw.setZero(n);
+  qd_sw.setZero(n);
   J_leg.setZero(3, 3);
+  J_st2.setZero(3, n);
 }
 
 void Controller::Impl::swingFromMeasuredBase(const RobotState& s, int side, const Eigen::Vector3d& p_d,
                                             const Eigen::Vector3d& v_d) {
   const std::vector<int>& leg = swing_leg[side];
-  const dyn::Frame& f = *foot[1 - side];
-  // Measured configuration, the swing leg (and its joint tasks) from the whole-body IK.
+  const dyn::Frame& fsw = *foot[1 - side];
+  const dyn::Frame& fst = *foot[side];
+  // Measured configuration; the swing leg's joints (and the joint tasks) from the whole-body
+  // IK, and so are the base angles that are not taken as measured.
   q_sw = s.q;
   for (const auto& t : tasks[side]) q_sw[t.coord] = q_ik[t.coord];
   for (int c : leg) q_sw[c] = q_ik[c];
+  for (int k = 0; k < 3; ++k) if (!swing_measured_axis[k]) q_sw[base + 3 + k] = q_ik[base + 3 + k];
+  // The target relative to the stance foot (which moves if a base angle was replaced).
+  // Per heading-frame axis, a weight w moves the target from where the whole-body joint
+  // targets put the foot under the measured base (w = 0) to the planned target (w = 1).
+  dyn::forwardKinematics(model, data, q_sw);
+  const Eigen::Vector3d p_wb = dyn::framePosition(data, fsw);
+  const Eigen::Vector3d p_plan = p_d + dyn::framePosition(data, fst) - st.stance_foot;
+  const Eigen::Matrix3d Rh = Eigen::AngleAxisd(st.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d W = Rh * cfg.swing_leg_measured_axes.asDiagonal() * Rh.transpose();
+  const Eigen::Vector3d target = p_wb + W * (p_plan - p_wb);
   const double mu2 = cfg.ik_damping * cfg.ik_damping;
   // Newton on the 3 leg joints, from the whole-body solution (a few mm to cm away).
   for (int it = 0; it < 6; ++it) {
-    dyn::forwardKinematics(model, data, q_sw);
-    const Eigen::Vector3d e = p_d - dyn::framePosition(data, f);
+    if (it > 0) dyn::forwardKinematics(model, data, q_sw);
+    const Eigen::Vector3d e = target - dyn::framePosition(data, fsw);
     if (e.norm() < 1e-6) break;
-    dyn::frameJacobian(model, data, f, Jst, Jr);
+    dyn::frameJacobian(model, data, fsw, Jst, Jr);
     for (int k = 0; k < 3; ++k) J_leg.col(k) = Jst.col(leg[k]);
     leg_normal.noalias() = J_leg.transpose() * J_leg;
     leg_normal.diagonal().array() += mu2;
     const Eigen::Vector3d dq = leg_normal.ldlt().solve(J_leg.transpose() * e);
     for (int k = 0; k < 3; ++k) q_sw[leg[k]] += dq[k];
   }
-  // Velocity: the foot's world rate from the measured base and stance-leg rates.
+  // Velocity: the swing foot's rate relative to the stance foot is the planned one, with
+  // the other coordinates' rates measured (the replaced base angles and the joint tasks:
+  // the whole-body IK's rates).
   dyn::forwardKinematics(model, data, q_sw);
-  dyn::frameJacobian(model, data, f, Jst, Jr);
-  Eigen::Vector3d v_other = -v_d;
-  for (int c = 0; c < n; ++c) {
-    bool in_leg = false;
-    for (int l : leg) in_leg |= l == c;
-    if (in_leg) continue;
-    bool task = false;
-    for (const auto& t : tasks[side]) task |= t.coord == c;
-    v_other += Jst.col(c) * (task ? qd_ik[c] : s.qd[c]);
-  }
+  dyn::frameJacobian(model, data, fsw, Jst, Jr);
+  dyn::frameJacobian(model, data, fst, J_st2, Jr);
+  qd_sw = s.qd;
+  for (const auto& t : tasks[side]) qd_sw[t.coord] = qd_ik[t.coord];
+  for (int k = 0; k < 3; ++k) if (!swing_measured_axis[k]) qd_sw[base + 3 + k] = qd_ik[base + 3 + k];
+  for (int k = 0; k < 3; ++k) leg_rate_wb[k] = qd_ik[leg[k]];
+  for (int c : leg) qd_sw[c] = 0.0;
+  const Eigen::Vector3d v_rel = (Jst - J_st2) * qd_sw;
   for (int k = 0; k < 3; ++k) J_leg.col(k) = Jst.col(leg[k]);
+  // The same weights on the rate (the whole-body rate: the leg's IK rates at this q).
+  const Eigen::Vector3d v_wb = v_rel + J_leg * leg_rate_wb;
+  const Eigen::Vector3d v_target = v_wb + W * (v_d - v_wb);
   leg_normal.noalias() = J_leg.transpose() * J_leg;
   leg_normal.diagonal().array() += mu2;
-  const Eigen::Vector3d dqd = leg_normal.ldlt().solve(-(J_leg.transpose() * v_other));
+  const Eigen::Vector3d dqd = leg_normal.ldlt().solve(J_leg.transpose() * (v_target - v_rel));
   for (int k = 0; k < 3; ++k) {
     q_ik[leg[k]] = q_sw[leg[k]];
     qd_ik[leg[k]] = dqd[k];

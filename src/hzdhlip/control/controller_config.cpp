@@ -47,8 +47,9 @@ void ControllerConfig::validate() const {
   require(gain == "deadbeat" || gain == "lqr", "gain", "'deadbeat' or 'lqr'", gain);
   require(hlip_velocity == "com" || hlip_velocity == "angular_momentum", "hlip_velocity",
           "'com' or 'angular_momentum'", hlip_velocity);
-  require(swing_leg_ik == "whole_body" || swing_leg_ik == "measured_base", "swing_leg_ik",
-          "'whole_body' or 'measured_base'", swing_leg_ik);
+  require(swing_leg_ik == "whole_body" || swing_leg_ik == "measured_base" || swing_leg_ik == "measured_tilt" ||
+              swing_leg_ik == "measured_roll",
+          "swing_leg_ik", "'whole_body', 'measured_base', 'measured_tilt' or 'measured_roll'", swing_leg_ik);
   require(lqr_R > 0, "lqr.R", "a positive number", lqr_R);
   require(step_filter_time >= 0, "step_filter_time", "a number >= 0", step_filter_time);
   require(step_x_max > 0, "step_x_max", "a positive number", step_x_max);
@@ -153,6 +154,9 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
         c.hlip_velocity = v.as<std::string>();
       } else if (k == "swing_leg_ik") {
         c.swing_leg_ik = v.as<std::string>();
+      } else if (k == "swing_leg_measured_axes") {
+        if (!v.IsSequence() || v.size() != 3) throw InputError(key(k) + ": expected [w_x, w_y, w_z]");
+        for (int i = 0; i < 3; ++i) c.swing_leg_measured_axes[i] = dbl(v[i], k);
       } else if (k == "lqr") {
         for (const auto& e : v) {
           const std::string sk = e.first.as<std::string>();

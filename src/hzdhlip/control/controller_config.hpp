@@ -95,6 +95,9 @@ struct ControllerConfig {
   // world velocity target from the measured base velocity): a torso tilted by a push then
   // does not carry the swing foot off its path.
   std::string swing_leg_ik = "whole_body";
+  // Per axis of the heading frame (x, y, z): 1 puts the swing foot on its planned target from
+  // the measured base, 0 where the whole-body targets would put it (following the torso).
+  Eigen::Vector3d swing_leg_measured_axes{1.0, 1.0, 1.0};
   // --- Joint PD + feedforward ------------------------------------------------------------
   // Gains by joint-name suffix (the part after left_/right_), separately for the stance
   // and the swing leg where that matters; joints not listed use `default_gain`.
