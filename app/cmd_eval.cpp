@@ -54,6 +54,8 @@ RunFn setupEval(CLI::App& sub) {
         }
       }
       out.vx_rmse = r.vx_rmse;
+      out.final_x = r.final_position.x();
+      out.final_y = r.final_position.y();
       return out;
     };
     const auto outcomes = eval::runAll(specs, o->jobs, run, true);

@@ -3,8 +3,10 @@
 # error-state Kalman filter. The controller is blind to the terrain; for unknown terrain it
 # lifts the swing foot 3 cm higher mid-step, keeps lowering it (0.5 m/s) after the nominal
 # end of the step until it lands (a step down), accepts a touchdown from tau = 0.6 on (a step
-# up), holds a foot that is still far from its step up (touchdown hold), and lets the
-# heading follow a torso yaw the point feet cannot undo (heading follow).
+# up), holds a foot that is still far from its step up (touchdown hold), and lets the swing
+# foot's height follow the torso's tilt as the whole-body IK has it (swing_leg_measured_axes
+# z = 0). (The heading follow of session 3 is no longer used here: it let the robot yaw away
+# and walk off the side of the pile, which the sweep now counts as a failure.)
 # NOT yet crossed: see docs/controller.md "Terrain".
 duration: 20.0
 command:
@@ -13,5 +15,5 @@ command:
 terrain: {type: rough, max_height: 0.11}
 estimator: kalman
 controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,
-             heading_follow: 10.0, heading_follow_deadband: 0.05}
+             swing_leg_measured_axes: [1, 1, 0]}
 seed: 0

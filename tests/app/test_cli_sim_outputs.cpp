@@ -3,6 +3,8 @@
 // s simulated); rendering under an Xvfb these tests start themselves.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../viz/viz_test_util.hpp"
 #include "cli_run.hpp"
 
@@ -49,6 +51,11 @@ TEST(CliSim, PlotsVideoAndTilesUnderXvfb) {
   }
   EXPECT_FALSE(j["fell"].get<bool>());
   EXPECT_NEAR(j["sim_time"].get<double>(), 2.0, 1e-6);
+  // Where the torso ended: standing height, near the start after 2 s of walking.
+  ASSERT_TRUE(j.contains("final_position"));
+  ASSERT_EQ(j["final_position"].size(), 3u);
+  EXPECT_GT(j["final_position"][2].get<double>(), 0.5);
+  EXPECT_LT(std::hypot(j["final_position"][0].get<double>(), j["final_position"][1].get<double>()), 1.5);
   // The outputs.
   ASSERT_TRUE(j.contains("outputs"));
   const auto& o = j["outputs"];

@@ -144,7 +144,9 @@ TEST(ControlController, StepLawActsOnThePredictedPreImpactState) {
   // Frontal, left stance: P2 with the step width, u_L = v_y T − W.
   const HlipP2Orbit p2 = hl.orbitP2(0.0, a.lib.gaits.front().step_width);
   EXPECT_NEAR(st.step_nominal.y(), p2.left.u, 1e-12);
-  EXPECT_NEAR(st.step_raw.y(), hl.stepFromCurrentState(st.com_rel.y(), st.com_vel.y(), t_rem, p2.left, K), 1e-9);
+  // (the default frontal gain is the deadbeat gain scaled by gain_scale_y)
+  const Eigen::RowVector2d Ky = K.cwiseProduct(defaultControllerConfig().gain_scale.row(1));
+  EXPECT_NEAR(st.step_raw.y(), hl.stepFromCurrentState(st.com_rel.y(), st.com_vel.y(), t_rem, p2.left, Ky), 1e-9);
   // Bounded: the step is within the configured bounds.
   EXPECT_LE(std::abs(st.step.x()), defaultControllerConfig().step_x_max + 1e-12);
   // A per-plane gain scale multiplies that plane's gain entries, and only that plane's.
@@ -215,8 +217,10 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   cfg.swing_z_hold_gain = 0.5;
   cfg.heading_follow = 10.0;
   cfg.heading_follow_deadband = 0.05;
-  cfg.swing_leg_ik = "measured_base";
+  cfg.swing_leg_ik = "whole_body";  // the default is measured_base
   check(cfg, "options");
+  cfg.swing_leg_ik = "measured_roll";
+  check(cfg, "measured_roll");
 }
 
 // The touchdown hold raises the swing target by gain · (distance to the step − deadband),
@@ -323,11 +327,15 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     rel_pos = dyn::framePosition(d, foot) - dyn::framePosition(d, stance_foot);
     rel_vel = dyn::frameVelocity(d, foot) - dyn::frameVelocity(d, stance_foot);
   };
-  auto run = [&](const std::string& mode, double yaw, const std::string& what) {
+  auto run = [&](const std::string& mode, double yaw, double follow, const std::string& what) {
     ControllerConfig on_cfg = defaultControllerConfig();
     on_cfg.swing_leg_ik = mode;
+    on_cfg.swing_leg_yaw_follow = follow;
+    on_cfg.swing_leg_yaw_deadband = 0.2;
     on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check)
-    Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, defaultControllerConfig());
+    ControllerConfig off_cfg = defaultControllerConfig();
+    off_cfg.swing_leg_ik = "whole_body";
+    Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, off_cfg);
     RobotState s = standingState();
     s.contact[1] = false;
     on.reset(s);
@@ -353,6 +361,10 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     // Where the target is met: in the world from the measured base, or relative to the stance
     // foot in the configuration with the IK's base pitch and yaw.
     Eigen::Vector3d target = toWorld(st.swing_target);
+    // Yaw follow: the target turned about the stance foot by follow · (yaw error − deadband).
+    const double yerr = yaw - on.targetPositions()[base + 5];
+    const double turn = follow * std::copysign(std::max(0.0, std::abs(yerr) - 0.2), yerr);
+    target.head<2>() = Eigen::Rotation2Dd(turn) * target.head<2>().eval();
     if (mode == "measured_roll") {
       Eigen::VectorXd q = s.q;
       q[base + 4] = on.targetPositions()[base + 4];
@@ -376,11 +388,14 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     fd.update(s, {0.2, 0.0, 0.0}, tau);
     const Eigen::Vector3d t0 = fd.status().swing_target;
     fd.update(s1, {0.2, 0.0, 0.0}, tau);
-    const Eigen::Vector3d rate = toWorld((fd.status().swing_target - t0) / h);
+    Eigen::Vector3d rate = toWorld((fd.status().swing_target - t0) / h);
+    rate.head<2>() = Eigen::Rotation2Dd(turn) * rate.head<2>().eval();
     EXPECT_LT((v_on - rate).norm(), 2e-3) << what << ": " << v_on.transpose() << " vs " << rate.transpose();
   };
-  run("measured_base", 0.0, "measured_base");
-  run("measured_roll", 0.2, "measured_roll, torso yawed by 0.2 rad");
+  run("measured_base", 0.0, 0.0, "measured_base");
+  run("measured_base", 0.0, 1.0, "measured_base, yaw follow (no yaw error)");
+  run("measured_base", 0.45, 1.0, "measured_base, torso yawed by 0.45 rad, yaw follow");
+  run("measured_roll", 0.2, 0.0, "measured_roll, torso yawed by 0.2 rad");
 
   // swing_leg_measured_axes: with all weights 0 the whole-body targets come back.
   ControllerConfig zero = defaultControllerConfig();
@@ -457,6 +472,11 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   EXPECT_EQ(f.step_y_min, d.step_y_min);
   EXPECT_EQ(f.arm_yaw_gain, d.arm_yaw_gain);
   EXPECT_EQ(f.hlip_velocity, d.hlip_velocity);
+  EXPECT_EQ(f.swing_leg_ik, d.swing_leg_ik);
+  EXPECT_EQ(f.gain_scale, d.gain_scale);
+  EXPECT_EQ(f.swing_leg_measured_axes, d.swing_leg_measured_axes);
+  EXPECT_EQ(f.swing_leg_yaw_follow, d.swing_leg_yaw_follow);
+  EXPECT_EQ(f.swing_leg_yaw_deadband, d.swing_leg_yaw_deadband);
   // The LQR option builds (its closed-loop eigenvalues are checked at construction).
   const auto& a = adam();
   ControllerConfig c = defaultControllerConfig();

@@ -118,6 +118,36 @@ TEST(Sweep, SuccessStepsAndGroupsPoolTheOtherAxes) {
   EXPECT_TRUE(summariseGroups(parseSweep(kSweep, "s", "."), specs, outcomes).empty());
 }
 
+// success_region: a run that does not fall but ends outside the box is not a success, and
+// says where it ended; the box's bounds are inclusive.
+TEST(Sweep, SuccessRegionCountsOnlyRunsEndingInside) {
+  const Sweep s = parseSweep(std::string(kSweep) + "success_region: {x: [2.0, 6.0], y: [-0.8, 0.8]}\n", "s", ".");
+  ASSERT_TRUE(s.has_region);
+  const auto specs = expand(s);
+  auto outcomes = syntheticOutcomes(specs.size());
+  for (auto& o : outcomes) o.final_x = 3.0;
+  outcomes[0].final_x = 1.9;  // short of the box
+  outcomes[1].final_y = 0.8;  // on its edge: inside
+  outcomes[2].final_y = -0.81;  // beside it
+  const auto cells = summarise(s, specs, outcomes);
+  EXPECT_EQ(cells[0].successes, 1);  // runs 0 (outside) and 1 (inside)
+  ASSERT_EQ(cells[0].fall_reasons.size(), 1u);
+  EXPECT_NE(cells[0].fall_reasons[0].find("outside success_region, at (1.90, 0.00) m"), std::string::npos)
+      << cells[0].fall_reasons[0];
+  EXPECT_EQ(cells[1].successes, 1);  // runs 2 (outside) and 3
+  EXPECT_EQ(cells[0].falls, 0);
+  EXPECT_FALSE(s.success(outcomes[2]));
+  EXPECT_TRUE(s.success(outcomes[3]));
+  // Without the key the position does not matter.
+  EXPECT_TRUE(parseSweep(kSweep, "s", ".").success(outcomes[0]));
+  // Bad boxes name the key.
+  for (const char* bad : {"success_region: {x: [2.0], y: [0, 1]}\n", "success_region: {x: [2, 1], y: [0, 1]}\n",
+                          "success_region: {x: [0, 1]}\n", "success_region: {x: [0, 1], y: [0, 1], z: [0, 1]}\n",
+                          "success_region: [0, 1]\n"}) {
+    testing::expectInputErrorNaming([&] { parseSweep(std::string(kSweep) + bad, "s", "."); }, "success_region", bad);
+  }
+}
+
 TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {
   const Sweep s = parseSweep(kSweep, "sweep.yaml", ".");
   const auto specs = expand(s);

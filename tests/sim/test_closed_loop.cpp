@@ -88,14 +88,24 @@ TEST(SimClosedLoop, WalksForwardAt0p5) {
   EXPECT_GT(r.distance, 4.0);
 }
 
-// Lateral pushes (60 N, 0.1 s, walking in place) at four phases spread over one step
-// (a right touchdown at t = 5.12 s), in both directions. The paper's figure (recovered
-// within 4 steps) is NOT reached: these assertions are the honest figures of the bundled
-// controller (measured 5, 7, 7, 5 steps for +y and 4, 11, 11, 10 for -y;
-// data/sweeps/push_lateral.yaml, 12 phases, has the full table; docs/controller.md
-// "Push recovery").
+// The paper's push-recovery figure: the bundled lateral push (60 N for 0.1 s while walking
+// in place) is recovered within 4 steps (measured 4).
+TEST(SimClosedLoop, BundledLateralPushRecoveredWithinFourSteps) {
+  const SimResult r = run("push_lateral.yaml");
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_TRUE(r.pushes[0].recovered);
+  EXPECT_LE(r.pushes[0].recovery_steps, 4);
+}
+
+// The same push at four phases spread over one step (a right touchdown at t = 5.2 s), in
+// both directions: measured 5, 4, 4, 4 steps for +y and 3, 4, 5, 6 for -y (the 12-phase
+// table is data/sweeps/push_lateral.yaml; docs/controller.md "Push recovery"). Not every
+// phase makes the paper's 4: a push towards the stance side late in a stance asks for a
+// step across the stance foot, which the step bounds forbid.
 TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
   const double times[4] = {5.0, 5.063, 5.125, 5.188};
+  int within4 = 0;
   for (const double fy : {60.0, -60.0}) {
     for (const double t : times) {
       Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
@@ -107,9 +117,11 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
       const std::string what = "push fy = " + std::to_string(fy) + " N at t = " + std::to_string(t) + " s";
       EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
       EXPECT_TRUE(r.pushes[0].recovered) << what;
-      EXPECT_LE(r.pushes[0].recovery_steps, 13) << what << " (the paper's figure is 4: not reached)";
+      EXPECT_LE(r.pushes[0].recovery_steps, 6) << what;
+      within4 += r.pushes[0].recovered && r.pushes[0].recovery_steps <= 4;
     }
   }
+  EXPECT_GE(within4, 5) << "of 8 pushes recovered within the paper's 4 steps";
 }
 
 }  // namespace

@@ -119,9 +119,14 @@ const SimRun& roughRun() {
   static const SimRun r(
       "duration: 9.0\ncommand:\n  - [0.0, 0.0, 0.0, 0.0]\n  - [1.0, 0.3, 0.0, 0.0]\n"
       "terrain: {type: rough, max_height: 0.02, mat_thickness: [0.01, 0.02], region_x: [0.5, 2.0]}\n"
-      // The settings for unknown terrain (docs/controller.md): without them the HZD gaits'
+      // The settings for unknown terrain (docs/controller.md, as in the bundled rough-terrain
+      // scenario): without them the HZD gaits'
       // 4 cm swing catches a mat edge.
-      "controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.3}\n");
+      "controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,"
+      " swing_leg_measured_axes: [1, 1, 0]}\n"
+      // A pile the bundled controller crosses (seeds 0-7 of this pile: 5 of 8 crossed; this
+      // test is about the figure drawn from a real crossing, not the rate: see the sweep).
+      "seed: 2\n");
   return r;
 }
 

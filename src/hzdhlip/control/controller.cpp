@@ -94,6 +94,7 @@ struct Controller::Impl {
   Eigen::MatrixXd J_leg, J_st2;
   Eigen::Matrix3d leg_normal;
   Eigen::Vector3d leg_rate_wb;
+  Eigen::Vector3d p_sw_d, v_sw_d;
 
   // Walking state.
   ControllerStatus st;
@@ -691,7 +692,16 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   st.ik_residual = ik.residual;
   I.ik[side]->velocities(I.q_ik, rt, I.qd_ik);
   if (I.swing_from_base && I.q_ik.allFinite() && I.qd_ik.allFinite()) {
-    I.swingFromMeasuredBase(s, side, tg.swing_foot, rt.swing_foot);
+    // The target turned about the stance foot by a fraction of the torso's yaw error.
+    const double yerr = wrapAngle(s.q[I.base + 5] - tg.torso_rpy.z());
+    const double dyaw = I.cfg.swing_leg_yaw_follow *
+                        std::copysign(std::max(0.0, std::abs(yerr) - I.cfg.swing_leg_yaw_deadband), yerr);
+    const Eigen::Matrix2d Ry = rot2(dyaw);
+    I.p_sw_d = tg.swing_foot;
+    I.v_sw_d = rt.swing_foot;
+    I.p_sw_d.head<2>() = p_st.head<2>() + Ry * (tg.swing_foot - p_st).head<2>();
+    I.v_sw_d.head<2>() = Ry * rt.swing_foot.head<2>();
+    I.swingFromMeasuredBase(s, side, I.p_sw_d, I.v_sw_d);
   }
   if (!I.q_ik.allFinite() || !I.qd_ik.allFinite()) {
     I.safe(s, torque);

@@ -105,6 +105,11 @@ ControllerConfig defaultControllerConfig() {
   c.swing_z_end_offset = -0.004;
   c.step_integral_gain = 0.1;
   c.step_integral_gain_y = 0.1;
+  c.swing_leg_ik = "measured_base";
+  c.gain_scale(1, 0) = 1.15;  // frontal deadbeat gain scaled (docs/controller.md, "Push recovery")
+  c.gain_scale(1, 1) = 0.75;
+  c.swing_leg_yaw_follow = 1.0;
+  c.swing_leg_yaw_deadband = 0.2;
   return c;
 }
 
@@ -154,6 +159,10 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
         c.hlip_velocity = v.as<std::string>();
       } else if (k == "swing_leg_ik") {
         c.swing_leg_ik = v.as<std::string>();
+      } else if (k == "swing_leg_yaw_deadband") {
+        c.swing_leg_yaw_deadband = dbl(v, k);
+      } else if (k == "swing_leg_yaw_follow") {
+        c.swing_leg_yaw_follow = dbl(v, k);
       } else if (k == "swing_leg_measured_axes") {
         if (!v.IsSequence() || v.size() != 3) throw InputError(key(k) + ": expected [w_x, w_y, w_z]");
         for (int i = 0; i < 3; ++i) c.swing_leg_measured_axes[i] = dbl(v[i], k);

@@ -98,6 +98,9 @@ struct ControllerConfig {
   // Per axis of the heading frame (x, y, z): 1 puts the swing foot on its planned target from
   // the measured base, 0 where the whole-body targets would put it (following the torso).
   Eigen::Vector3d swing_leg_measured_axes{1.0, 1.0, 1.0};
+  double swing_leg_yaw_deadband = 0.0;  // [rad]: only the yaw error beyond it is followed
+  double swing_leg_yaw_follow = 0.0;  // the swing target turned about the stance foot by this
+                                      //   fraction of the torso's yaw error (measured_* modes)
   // --- Joint PD + feedforward ------------------------------------------------------------
   // Gains by joint-name suffix (the part after left_/right_), separately for the stance
   // and the swing leg where that matters; joints not listed use `default_gain`.

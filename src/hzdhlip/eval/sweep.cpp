@@ -10,6 +10,8 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -68,7 +70,7 @@ Sweep parseSweep(const std::string& yaml, const std::string& name, const std::fi
   }
   try {
     if (!root.IsMap()) throw InputError(name + ": expected a mapping");
-    const std::set<std::string> keys{"scenario", "repeats", "axes", "success_steps", "group_by"};
+    const std::set<std::string> keys{"scenario", "repeats", "axes", "success_steps", "success_region", "group_by"};
     for (const auto& kv : root) {
       if (!keys.count(kv.first.as<std::string>())) {
         throw InputError(name + ": unknown key '" + kv.first.as<std::string>() + "'");
@@ -118,6 +120,32 @@ Sweep parseSweep(const std::string& yaml, const std::string& name, const std::fi
         throw InputError(name + ": key 'success_steps': expected an integer from 1 to 1000");
       }
       s.success_steps = static_cast<int>(n);
+    }
+    if (root["success_region"]) {
+      const YAML::Node r = root["success_region"];
+      const std::string w = name + ": key 'success_region'";
+      auto range = [&](const char* k, double* out) {
+        const YAML::Node v = r[k];
+        if (!v || !v.IsSequence() || v.size() != 2) throw InputError(w + ": expected {x: [min, max], y: [min, max]}");
+        for (int i = 0; i < 2; ++i) {
+          try {
+            out[i] = v[i].as<double>();
+          } catch (const YAML::Exception&) {
+            throw InputError(w + "." + k + ": expected two numbers");
+          }
+        }
+        if (!(std::isfinite(out[0]) && std::isfinite(out[1]) && out[0] < out[1])) {
+          throw InputError(w + "." + k + ": expected [min, max] with min < max");
+        }
+      };
+      if (!r.IsMap()) throw InputError(w + ": expected {x: [min, max], y: [min, max]}");
+      for (const auto& kv : r) {
+        const auto k = kv.first.as<std::string>();
+        if (k != "x" && k != "y") throw InputError(w + ": unknown key '" + k + "'");
+      }
+      range("x", s.region_x);
+      range("y", s.region_y);
+      s.has_region = true;
     }
     if (root["group_by"]) {
       if (!root["group_by"].IsSequence()) throw InputError(name + ": key 'group_by': expected a list of axis names");
@@ -180,11 +208,18 @@ std::vector<RunSpec> expand(const Sweep& sweep) {
   return specs;
 }
 
+bool Sweep::success(const RunOutcome& o) const {
+  return o.success(success_steps) &&
+         (!has_region ||
+          (o.final_x >= region_x[0] && o.final_x <= region_x[1] && o.final_y >= region_y[0] && o.final_y <= region_y[1]));
+}
+
 namespace {
 
 nlohmann::json toJson(const RunOutcome& o) {
   return {{"ok", o.ok}, {"error", o.error}, {"fell", o.fell}, {"fall_reason", o.fall_reason}, {"pushes", o.pushes},
-          {"recovered", o.recovered}, {"max_recovery_steps", o.max_recovery_steps}, {"vx_rmse", o.vx_rmse}};
+          {"recovered", o.recovered}, {"max_recovery_steps", o.max_recovery_steps}, {"vx_rmse", o.vx_rmse},
+          {"final_x", o.final_x}, {"final_y", o.final_y}};
 }
 
 RunOutcome fromJson(const std::string& text) {
@@ -199,6 +234,8 @@ RunOutcome fromJson(const std::string& text) {
     o.recovered = j.at("recovered");
     o.max_recovery_steps = j.at("max_recovery_steps");
     o.vx_rmse = j.at("vx_rmse");
+    o.final_x = j.at("final_x");
+    o.final_y = j.at("final_y");
   } catch (const std::exception&) {
     o.ok = false;
     o.error = "worker returned no result (crashed?)";
@@ -324,7 +361,12 @@ std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSp
       ++c.falls;
       c.fall_reasons.push_back("repeat " + std::to_string(specs[i].repeat) + ": " + o.fall_reason);
     }
-    if (o.success(sweep.success_steps)) ++c.successes;
+    if (sweep.success(o)) {
+      ++c.successes;
+    } else if (o.success(sweep.success_steps)) {
+      c.fall_reasons.push_back("repeat " + std::to_string(specs[i].repeat) + ": did not fall but ended outside success_region, at (" +
+                               fmt::format("{:.2f}, {:.2f}", o.final_x, o.final_y) + ") m");
+    }
     if (o.ok && o.recovered > 0) {
       recovered_count[c_i] += 1;
       recovered_sum[c_i] += o.max_recovery_steps;

@@ -28,6 +28,8 @@ struct Axis {
   std::vector<YAML::Node> values;
 };
 
+struct RunOutcome;
+
 struct Sweep {
   std::string name;                 // sweep file, for messages
   YAML::Node base;                  // the base scenario's YAML
@@ -36,6 +38,11 @@ struct Sweep {
   std::vector<Axis> axes;
   int success_steps = -1;           // > 0: a push counts only if recovered within this many steps
   std::vector<int> group_by;        // axis indices to summarise by (empty: no groups)
+  // success_region: a run succeeds only if the torso ends inside this box (world x, y [m]),
+  // e.g. on and across a terrain patch rather than walked around it.
+  bool has_region = false;
+  double region_x[2] = {0, 0}, region_y[2] = {0, 0};
+  bool success(const RunOutcome& o) const;  // the run's success under the keys above
 };
 
 // One run of one cell.
@@ -54,6 +61,7 @@ struct RunOutcome {
   int pushes = 0, recovered = 0;
   int max_recovery_steps = 0;       // over the recovered pushes
   double vx_rmse = 0;
+  double final_x = 0, final_y = 0;  // the torso at the end of the run (world) [m]
   bool success(int max_steps = -1) const {
     return ok && !fell && recovered == pushes && (max_steps <= 0 || pushes == 0 || max_recovery_steps <= max_steps);
   }

@@ -299,6 +299,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.sim_time = d->time;
+  res.final_position = Eigen::Vector3d(d->xpos[3 * torso], d->xpos[3 * torso + 1], d->xpos[3 * torso + 2]);
   res.steps = st.steps;
   res.vx_rmse = n_se ? std::sqrt(se_vx / n_se) : 0.0;
   res.vy_rmse = n_se ? std::sqrt(se_vy / n_se) : 0.0;

@@ -54,6 +54,7 @@ struct SimResult {
   int steps = 0;
   double vx_rmse = 0, vy_rmse = 0, yaw_rate_rmse = 0;  // [m/s], [m/s], [rad/s]
   double distance = 0;      // [m]
+  Eigen::Vector3d final_position = Eigen::Vector3d::Zero();  // the torso's, at the end (world) [m]
   std::vector<PushResult> pushes;
   double realtime_factor = 0;
   double control_us_mean = 0, control_us_max = 0;
