@@ -327,27 +327,33 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     rel_pos = dyn::framePosition(d, foot) - dyn::framePosition(d, stance_foot);
     rel_vel = dyn::frameVelocity(d, foot) - dyn::frameVelocity(d, stance_foot);
   };
+  // Both controllers reset standing, then one tick mid-swing with the torso rolled by 0.1 rad
+  // (and rolling), yawed by `yaw`; returns that state.
+  ControllerConfig whole_body = defaultControllerConfig();
+  whole_body.swing_leg_ik = "whole_body";
+  Eigen::VectorXd tau(a.model.nu);
+  auto tickRolled = [&](Controller& x, Controller& y, double yaw) {
+    RobotState s = standingState();
+    s.contact[1] = false;
+    x.reset(s);
+    y.reset(s);
+    s.q[base + 3] = 0.1;   // torso roll
+    s.q[base + 5] = yaw;
+    s.qd[base + 3] = 0.5;  // and rolling
+    s.qd[base + 0] = 0.2;
+    s.t = 0.08;  // mid-swing
+    x.update(s, {0.2, 0.0, 0.0}, tau);
+    y.update(s, {0.2, 0.0, 0.0}, tau);
+    return s;
+  };
   auto run = [&](const std::string& mode, double yaw, double follow, const std::string& what) {
     ControllerConfig on_cfg = defaultControllerConfig();
     on_cfg.swing_leg_ik = mode;
     on_cfg.swing_leg_yaw_follow = follow;
     on_cfg.swing_leg_yaw_deadband = 0.2;
     on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check)
-    ControllerConfig off_cfg = defaultControllerConfig();
-    off_cfg.swing_leg_ik = "whole_body";
-    Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, off_cfg);
-    RobotState s = standingState();
-    s.contact[1] = false;
-    on.reset(s);
-    off.reset(s);
-    s.q[base + 3] = 0.1;   // torso roll
-    s.q[base + 5] = yaw;
-    s.qd[base + 3] = 0.5;  // and rolling
-    s.qd[base + 0] = 0.2;
-    Eigen::VectorXd tau(a.model.nu);
-    s.t = 0.08;  // mid-swing
-    on.update(s, {0.2, 0.0, 0.0}, tau);
-    off.update(s, {0.2, 0.0, 0.0}, tau);
+    Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, whole_body);
+    const RobotState s = tickRolled(on, off, yaw);
     const auto& st = on.status();
     ASSERT_EQ(st.steps, 0) << what;
     ASSERT_EQ(st.stance, Side::Left) << what;
@@ -401,19 +407,9 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   ControllerConfig zero = defaultControllerConfig();
   zero.swing_leg_ik = "measured_base";
   zero.swing_leg_measured_axes.setZero();
-  ControllerConfig wb = defaultControllerConfig();
-  wb.swing_leg_ik = "whole_body";
-  Controller c0(a.model, a.robot, a.lib, zero), c1(a.model, a.robot, a.lib, wb);
-  RobotState s = standingState();
-  s.contact[1] = false;
-  c0.reset(s);
-  c1.reset(s);
-  s.q[base + 3] = 0.1;
-  s.qd[base + 3] = 0.5;
-  s.t = 0.08;
-  Eigen::VectorXd tau(a.model.nu);
-  c0.update(s, {0.2, 0.0, 0.0}, tau);
-  c1.update(s, {0.2, 0.0, 0.0}, tau);
+  zero.swing_leg_yaw_follow = 0.0;
+  Controller c0(a.model, a.robot, a.lib, zero), c1(a.model, a.robot, a.lib, whole_body);
+  tickRolled(c0, c1, 0.0);
   for (int k : leg) {
     EXPECT_NEAR(c0.targetPositions()[k], c1.targetPositions()[k], 1e-9) << a.model.coordinate_names[k];
     EXPECT_NEAR(c0.targetVelocities()[k], c1.targetVelocities()[k], 1e-3) << a.model.coordinate_names[k];  // the damping
