@@ -10,6 +10,7 @@ gain_scale_y: [1.15, 0.75] # frontal deadbeat gain scaled (fitted to the 12-phas
 swing_leg_ik: measured_base  # the swing foot placed from the measured base, not the torso's target
 swing_leg_yaw_follow: 1.0    # ... but turned with a torso yaw error beyond 0.2 rad (yaw runaway)
 swing_leg_yaw_deadband: 0.2
+swing_leg_yaw_turn_rate: 0.02  # ... a deadband that shrinks to 0.2 / (1 + |yaw rate cmd| / 0.02) when turning
 swing_z_end_offset: -0.004  # swing_z lowered in proportion to the phase (-4 mm at the end)
 step_x_max: 0.25
 step_y_min: 0.03

@@ -332,7 +332,7 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   ControllerConfig whole_body = defaultControllerConfig();
   whole_body.swing_leg_ik = "whole_body";
   Eigen::VectorXd tau(a.model.nu);
-  auto tickRolled = [&](Controller& x, Controller& y, double yaw) {
+  auto tickRolled = [&](Controller& x, Controller& y, double yaw, double yaw_rate = 0.0) {
     RobotState s = standingState();
     s.contact[1] = false;
     x.reset(s);
@@ -342,18 +342,18 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     s.qd[base + 3] = 0.5;  // and rolling
     s.qd[base + 0] = 0.2;
     s.t = 0.08;  // mid-swing
-    x.update(s, {0.2, 0.0, 0.0}, tau);
-    y.update(s, {0.2, 0.0, 0.0}, tau);
+    x.update(s, {0.2, 0.0, yaw_rate}, tau);
+    y.update(s, {0.2, 0.0, yaw_rate}, tau);
     return s;
   };
-  auto run = [&](const std::string& mode, double yaw, double follow, const std::string& what) {
+  auto run = [&](const std::string& mode, double yaw, double follow, const std::string& what, double yaw_rate = 0.0) {
     ControllerConfig on_cfg = defaultControllerConfig();
     on_cfg.swing_leg_ik = mode;
     on_cfg.swing_leg_yaw_follow = follow;
     on_cfg.swing_leg_yaw_deadband = 0.2;
     on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check)
     Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, whole_body);
-    const RobotState s = tickRolled(on, off, yaw);
+    const RobotState s = tickRolled(on, off, yaw, yaw_rate);
     const auto& st = on.status();
     ASSERT_EQ(st.steps, 0) << what;
     ASSERT_EQ(st.stance, Side::Left) << what;
@@ -367,9 +367,11 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     // Where the target is met: in the world from the measured base, or relative to the stance
     // foot in the configuration with the IK's base pitch and yaw.
     Eigen::Vector3d target = toWorld(st.swing_target);
-    // Yaw follow: the target turned about the stance foot by follow · (yaw error − deadband).
+    // Yaw follow: the target turned about the stance foot by follow · (yaw error − deadband),
+    // the deadband 0.2 rad shrunk by 1 + |yaw-rate command| / swing_leg_yaw_turn_rate.
     const double yerr = yaw - on.targetPositions()[base + 5];
-    const double turn = follow * std::copysign(std::max(0.0, std::abs(yerr) - 0.2), yerr);
+    const double db = 0.2 / (1.0 + std::abs(yaw_rate) / on_cfg.swing_leg_yaw_turn_rate);
+    const double turn = follow * std::copysign(std::max(0.0, std::abs(yerr) - db), yerr);
     target.head<2>() = Eigen::Rotation2Dd(turn) * target.head<2>().eval();
     if (mode == "measured_roll") {
       Eigen::VectorXd q = s.q;
@@ -379,9 +381,13 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
       dyn::forwardKinematics(a.model, d, q);
       p_on = dyn::framePosition(d, foot) - dyn::framePosition(d, stance_foot);
     }
-    EXPECT_LT((p_on - target).norm(), 1e-4) << what << ": " << p_on.transpose() << " vs " << target.transpose();
+    // (With a yaw-rate command the IK's base yaw, used above for the yaw error, is a few
+    // 0.01 rad off the controller's torso-yaw target, so the check is looser; the deadband's
+    // shrinking alone moves the target by 3 cm here.)
+    EXPECT_LT((p_on - target).norm(), yaw_rate != 0.0 ? 5e-3 : 1e-4)
+        << what << ": " << p_on.transpose() << " vs " << target.transpose();
     EXPECT_GT((p_off - target).norm(), 0.01) << what << ": the whole-body targets should miss under a 0.1 rad roll";
-    if (mode != "measured_base") return;
+    if (mode != "measured_base" || yaw_rate != 0.0) return;
     // Rate: the planned rate, finite-differenced over one tick of a third controller fed the
     // same state (the reference moves with time only; the step is held).
     Controller fd(a.model, a.robot, a.lib, on_cfg);
@@ -401,6 +407,7 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   run("measured_base", 0.0, 0.0, "measured_base");
   run("measured_base", 0.0, 1.0, "measured_base, yaw follow (no yaw error)");
   run("measured_base", 0.45, 1.0, "measured_base, torso yawed by 0.45 rad, yaw follow");
+  run("measured_base", 0.15, 1.0, "measured_base, torso yawed by 0.15 rad, turning at 0.5 rad/s", 0.5);
   run("measured_roll", 0.2, 0.0, "measured_roll, torso yawed by 0.2 rad");
 
   // swing_leg_measured_axes: with all weights 0 the whole-body targets come back.
@@ -454,6 +461,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("hlip_velocity: momentum\n", "hlip_velocity");
   expectErrorNaming("swing_leg_ik: torso\n", "swing_leg_ik");
   expectErrorNaming("swing_leg_measured_axes: [1, 1]\n", "swing_leg_measured_axes");
+  expectErrorNaming("swing_leg_yaw_turn_rate: 0\n", "swing_leg_yaw_turn_rate");
   expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
   expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
   expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");
@@ -473,6 +481,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   EXPECT_EQ(f.swing_leg_measured_axes, d.swing_leg_measured_axes);
   EXPECT_EQ(f.swing_leg_yaw_follow, d.swing_leg_yaw_follow);
   EXPECT_EQ(f.swing_leg_yaw_deadband, d.swing_leg_yaw_deadband);
+  EXPECT_EQ(f.swing_leg_yaw_turn_rate, d.swing_leg_yaw_turn_rate);
   // The LQR option builds (its closed-loop eigenvalues are checked at construction).
   const auto& a = adam();
   ControllerConfig c = defaultControllerConfig();

@@ -695,7 +695,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
     // The target turned about the stance foot by a fraction of the torso's yaw error.
     const double yerr = wrapAngle(s.q[I.base + 5] - tg.torso_rpy.z());
     const double dyaw = I.cfg.swing_leg_yaw_follow *
-                        std::copysign(std::max(0.0, std::abs(yerr) - I.cfg.swing_leg_yaw_deadband), yerr);
+                        std::copysign(std::max(0.0, std::abs(yerr) - I.cfg.swing_leg_yaw_deadband /
+                                                               (1.0 + std::abs(cmd.yaw_rate) / I.cfg.swing_leg_yaw_turn_rate)),
+                                      yerr);
     const Eigen::Matrix2d Ry = rot2(dyaw);
     I.p_sw_d = tg.swing_foot;
     I.v_sw_d = rt.swing_foot;

@@ -47,6 +47,7 @@ void ControllerConfig::validate() const {
   require(gain == "deadbeat" || gain == "lqr", "gain", "'deadbeat' or 'lqr'", gain);
   require(hlip_velocity == "com" || hlip_velocity == "angular_momentum", "hlip_velocity",
           "'com' or 'angular_momentum'", hlip_velocity);
+  require(swing_leg_yaw_turn_rate > 0, "swing_leg_yaw_turn_rate", "a positive number", swing_leg_yaw_turn_rate);
   require(swing_leg_ik == "whole_body" || swing_leg_ik == "measured_base" || swing_leg_ik == "measured_tilt" ||
               swing_leg_ik == "measured_roll",
           "swing_leg_ik", "'whole_body', 'measured_base', 'measured_tilt' or 'measured_roll'", swing_leg_ik);
@@ -110,6 +111,7 @@ ControllerConfig defaultControllerConfig() {
   c.gain_scale(1, 1) = 0.75;
   c.swing_leg_yaw_follow = 1.0;
   c.swing_leg_yaw_deadband = 0.2;
+  c.swing_leg_yaw_turn_rate = 0.02;
   return c;
 }
 
@@ -159,6 +161,8 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
         c.hlip_velocity = v.as<std::string>();
       } else if (k == "swing_leg_ik") {
         c.swing_leg_ik = v.as<std::string>();
+      } else if (k == "swing_leg_yaw_turn_rate") {
+        c.swing_leg_yaw_turn_rate = dbl(v, k);
       } else if (k == "swing_leg_yaw_deadband") {
         c.swing_leg_yaw_deadband = dbl(v, k);
       } else if (k == "swing_leg_yaw_follow") {

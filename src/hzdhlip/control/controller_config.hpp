@@ -98,7 +98,8 @@ struct ControllerConfig {
   // Per axis of the heading frame (x, y, z): 1 puts the swing foot on its planned target from
   // the measured base, 0 where the whole-body targets would put it (following the torso).
   Eigen::Vector3d swing_leg_measured_axes{1.0, 1.0, 1.0};
-  double swing_leg_yaw_deadband = 0.0;  // [rad]: only the yaw error beyond it is followed
+  double swing_leg_yaw_deadband = 0.0;  // [rad]: only the yaw error beyond it is followed;
+  double swing_leg_yaw_turn_rate = 1e9;  // [rad/s]: the deadband shrinks as deadband / (1 + |ψ̇_cmd| / this)
   double swing_leg_yaw_follow = 0.0;  // the swing target turned about the stance foot by this
                                       //   fraction of the torso's yaw error (measured_* modes)
   // --- Joint PD + feedforward ------------------------------------------------------------
