@@ -91,9 +91,9 @@ struct Controller::Impl {
   std::vector<int> swing_leg[2];
   bool swing_measured_axis[3] = {true, true, true};  // base roll, pitch, yaw taken as measured
   Eigen::VectorXd q_sw, qd_sw;
-  Eigen::MatrixXd J_leg, J_st2;
+  Eigen::MatrixXd J_leg[2], J_st2;          // 3 x (leg joints), per stance side
   Eigen::Matrix3d leg_normal;
-  Eigen::Vector3d leg_rate_wb;
+  Eigen::VectorXd leg_step[2], leg_rate_wb[2];  // per stance side, one entry per leg joint
   Eigen::Vector3d p_sw_d, v_sw_d;
 
   // Walking state.
@@ -284,21 +284,28 @@ void Controller::Impl::build() {
       for (const auto& t : tasks[side]) task |= t.coord == c;
       if (!task) swing_leg[side].push_back(c);
     }
-    if (swing_from_base && swing_leg[side].size() != 3) {
-      throw InputError("Controller: swing_leg_ik: measured_base needs 3 leg joints besides the joint tasks on the " +
-                       std::string(side == 0 ? "right" : "left") + " leg, the model has " +
-                       std::to_string(swing_leg[side].size()));
+    if (swing_from_base && swing_leg[side].size() < 3) {
+      throw InputError("Controller: swing_leg_ik: " + cfg.swing_leg_ik + " needs at least 3 joints besides the joint " +
+                       "tasks between the " + std::string(side == 0 ? "right" : "left") + " foot and the base; the model has " +
+                       std::to_string(swing_leg[side].size()) + " (use swing_leg_ik: whole_body)");
     }
+    const auto nl = static_cast<Eigen::Index>(swing_leg[side].size());
+    J_leg[side].setZero(3, nl);
+    leg_step[side].setZero(nl);
+    leg_rate_wb[side].setZero(nl);
   }
   q_sw.setZero(n);
   qd_sw.setZero(n);
-  J_leg.setZero(3, 3);
   J_st2.setZero(3, n);
 }
 
 void Controller::Impl::swingFromMeasuredBase(const RobotState& s, int side, const Eigen::Vector3d& p_d,
                                             const Eigen::Vector3d& v_d) {
   const std::vector<int>& leg = swing_leg[side];
+  const int nl = static_cast<int>(leg.size());
+  Eigen::MatrixXd& J = J_leg[side];
+  Eigen::VectorXd& step = leg_step[side];
+  Eigen::VectorXd& rate_wb = leg_rate_wb[side];
   const dyn::Frame& fsw = *foot[1 - side];
   const dyn::Frame& fst = *foot[side];
   // Measured configuration; the swing leg's joints (and the joint tasks) from the whole-body
@@ -317,17 +324,19 @@ void Controller::Impl::swingFromMeasuredBase(const RobotState& s, int side, cons
   const Eigen::Matrix3d W = Rh * cfg.swing_leg_measured_axes.asDiagonal() * Rh.transpose();
   const Eigen::Vector3d target = p_wb + W * (p_plan - p_wb);
   const double mu2 = cfg.ik_damping * cfg.ik_damping;
-  // Newton on the 3 leg joints, from the whole-body solution (a few mm to cm away).
+  // Newton on the leg joints from the whole-body solution (a few mm to cm away); damped
+  // least squares in the form Δq = Jᵀ (J Jᵀ + μ² I)⁻¹ e, the least change for a leg with more
+  // than three joints.
   for (int it = 0; it < 6; ++it) {
     if (it > 0) dyn::forwardKinematics(model, data, q_sw);
     const Eigen::Vector3d e = target - dyn::framePosition(data, fsw);
     if (e.norm() < 1e-6) break;
     dyn::frameJacobian(model, data, fsw, Jst, Jr);
-    for (int k = 0; k < 3; ++k) J_leg.col(k) = Jst.col(leg[k]);
-    leg_normal.noalias() = J_leg.transpose() * J_leg;
+    for (int k = 0; k < nl; ++k) J.col(k) = Jst.col(leg[k]);
+    leg_normal.noalias() = J * J.transpose();
     leg_normal.diagonal().array() += mu2;
-    const Eigen::Vector3d dq = leg_normal.ldlt().solve(J_leg.transpose() * e);
-    for (int k = 0; k < 3; ++k) q_sw[leg[k]] += dq[k];
+    step.noalias() = J.transpose() * leg_normal.ldlt().solve(e);
+    for (int k = 0; k < nl; ++k) q_sw[leg[k]] += step[k];
   }
   // Velocity: the swing foot's rate relative to the stance foot is the planned one, with
   // the other coordinates' rates measured (the replaced base angles and the joint tasks:
@@ -338,19 +347,20 @@ void Controller::Impl::swingFromMeasuredBase(const RobotState& s, int side, cons
   qd_sw = s.qd;
   for (const auto& t : tasks[side]) qd_sw[t.coord] = qd_ik[t.coord];
   for (int k = 0; k < 3; ++k) if (!swing_measured_axis[k]) qd_sw[base + 3 + k] = qd_ik[base + 3 + k];
-  for (int k = 0; k < 3; ++k) leg_rate_wb[k] = qd_ik[leg[k]];
+  for (int k = 0; k < nl; ++k) rate_wb[k] = qd_ik[leg[k]];
   for (int c : leg) qd_sw[c] = 0.0;
   const Eigen::Vector3d v_rel = (Jst - J_st2) * qd_sw;
-  for (int k = 0; k < 3; ++k) J_leg.col(k) = Jst.col(leg[k]);
-  // The same weights on the rate (the whole-body rate: the leg's IK rates at this q).
-  const Eigen::Vector3d v_wb = v_rel + J_leg * leg_rate_wb;
+  for (int k = 0; k < nl; ++k) J.col(k) = Jst.col(leg[k]);
+  // The same weights on the rate (the whole-body rate: the leg's IK rates at this q); the
+  // leg's rates change least from the whole-body ones.
+  const Eigen::Vector3d v_wb = v_rel + J * rate_wb;
   const Eigen::Vector3d v_target = v_wb + W * (v_d - v_wb);
-  leg_normal.noalias() = J_leg.transpose() * J_leg;
+  leg_normal.noalias() = J * J.transpose();
   leg_normal.diagonal().array() += mu2;
-  const Eigen::Vector3d dqd = leg_normal.ldlt().solve(J_leg.transpose() * (v_target - v_rel));
-  for (int k = 0; k < 3; ++k) {
+  step.noalias() = J.transpose() * leg_normal.ldlt().solve(v_target - v_wb);
+  for (int k = 0; k < nl; ++k) {
     q_ik[leg[k]] = q_sw[leg[k]];
-    qd_ik[leg[k]] = dqd[k];
+    qd_ik[leg[k]] = rate_wb[k] + step[k];
   }
 }
 
