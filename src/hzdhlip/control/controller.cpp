@@ -117,8 +117,9 @@ struct Controller::Impl {
   double out(int k, double tau) const { return bezier(coeffs[k], tau); }
   double outDot(int k, double tau) const { return bezierDerivative(coeffs[k], tau, 1); }
   void safe(const RobotState& s, Eigen::Ref<Eigen::VectorXd> torque);
-  // Re-solves the swing leg's joint targets (q_ik, qd_ik) for the world swing-foot target
-  // and rate from the measured base pose and velocity (swing_leg_ik: measured_base).
+  // Re-solves the swing leg's joint targets (q_ik, qd_ik) so that the swing foot meets the
+  // target p_d and rate v_d (world, for the measured stance foot) relative to the stance
+  // foot, from the measured base pose and rates (swing_leg_ik: measured_*).
   void swingFromMeasuredBase(const RobotState& s, int side, const Eigen::Vector3d& p_d, const Eigen::Vector3d& v_d);
   // Stance switch at time t and phase tau (by_contact: a touchdown, not the time fallback).
   void touchdown(double t, double tau, bool by_contact, const Eigen::Vector3d& new_stance_pos,
