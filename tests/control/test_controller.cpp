@@ -297,9 +297,9 @@ TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
 // leg's joint targets put the foot on its world target from the measured base and stance
 // leg, and give it the planned rate relative to the stance foot; the whole-body IK's
 // targets, which assume the torso at its own target, miss it by about the roll times the
-// leg length. measured_roll: the same with the base pitch and yaw at the IK's values, so
-// with the torso also yawed the whole-body solution's yaw is kept (the target is met
-// relative to the stance foot, not in the world).
+// leg length. measured_roll / measured_tilt: the same with the base pitch and yaw / the yaw
+// at the IK's values, so with the torso also yawed the whole-body solution's yaw is kept (the
+// target is met relative to the stance foot, not in the world).
 TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   const auto& a = adam();
   int base = -1;
@@ -373,9 +373,9 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     const double db = 0.2 / (1.0 + std::abs(yaw_rate) / on_cfg.swing_leg_yaw_turn_rate);
     const double turn = follow * std::copysign(std::max(0.0, std::abs(yerr) - db), yerr);
     target.head<2>() = Eigen::Rotation2Dd(turn) * target.head<2>().eval();
-    if (mode == "measured_roll") {
+    if (mode == "measured_roll" || mode == "measured_tilt") {
       Eigen::VectorXd q = s.q;
-      q[base + 4] = on.targetPositions()[base + 4];
+      if (mode == "measured_roll") q[base + 4] = on.targetPositions()[base + 4];
       q[base + 5] = on.targetPositions()[base + 5];
       for (int k : leg) q[k] = on.targetPositions()[k];
       dyn::forwardKinematics(a.model, d, q);
@@ -409,6 +409,7 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   run("measured_base", 0.45, 1.0, "measured_base, torso yawed by 0.45 rad, yaw follow");
   run("measured_base", 0.15, 1.0, "measured_base, torso yawed by 0.15 rad, turning at 0.5 rad/s", 0.5);
   run("measured_roll", 0.2, 0.0, "measured_roll, torso yawed by 0.2 rad");
+  run("measured_tilt", 0.2, 0.0, "measured_tilt, torso yawed by 0.2 rad");
 
   // swing_leg_measured_axes: with all weights 0 the whole-body targets come back.
   ControllerConfig zero = defaultControllerConfig();
