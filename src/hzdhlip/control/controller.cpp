@@ -104,6 +104,10 @@ struct Controller::Impl {
   bool warned_clamp = false;
   Eigen::Vector2d swing_start = Eigen::Vector2d::Zero();  // swing foot at step start, heading frame
   double stance_yaw_td = 0;      // stance hip yaw measured at touchdown
+  double com_z_jump = 0;         // height transition: COM height reference carried over [m]
+  double swing_z_jump = 0;       //   and the swing foot's start height off its reference [m]
+  double com_z_ref = 0;          // last COM height reference (world) [m]
+  bool have_com_z_ref = false;
   double heading_td = 0;         // heading at touchdown
   bool use_momentum = false;  // cfg.hlip_velocity == "angular_momentum"
   bool retime_gain = false;   // deadbeat gain recomputed for the adapted step time
@@ -430,6 +434,14 @@ void Controller::Impl::touchdown(double t, double tau, bool by_contact, const Ei
   st.t_step_start = t;
   const Eigen::Matrix2d Rt = rot2(st.heading).transpose();
   swing_start = Rt * (old_stance_pos - new_stance_pos).head<2>();
+  // Height transition: what the COM and swing height references would jump by at τ = 0.
+  const double hmax = cfg.height_transition_max;
+  com_z_jump = have_com_z_ref && cfg.height_transition_com_phase > 0
+                   ? std::clamp(com_z_ref - (new_stance_pos.z() + out(kComZ, 0.0)), -hmax, hmax)
+                   : 0.0;
+  swing_z_jump = cfg.height_transition_swing_phase > 0
+                     ? std::clamp(old_stance_pos.z() - new_stance_pos.z() - (out(kSwingZ, 0.0) + cfg.swing_z_offset), -hmax, hmax)
+                     : 0.0;
   const int hy = hip_yaw[static_cast<int>(st.stance)];
   stance_yaw_td = hy >= 0 ? q[hy] : 0.0;
   heading_td = st.heading;
@@ -460,6 +472,8 @@ void Controller::reset(const RobotState& s) {
   I.t_prev = s.t;
   I.new_step = true;
   I.warned_clamp = false;
+  I.com_z_jump = I.swing_z_jump = 0;
+  I.have_com_z_ref = false;
   I.q_ik = s.q;
   I.qd_ik.setZero();
   if (!s.q.allFinite() || !s.qd.allFinite() || !std::isfinite(s.t)) {
@@ -640,6 +654,13 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
     sz += std::min(I.cfg.swing_z_hold_max, I.cfg.swing_z_hold_gain * std::max(0.0, dist - I.cfg.swing_z_hold_deadband)) *
           ramp * ramp * (3 - 2 * ramp);
   }
+  // Height transition (uneven ground): the swing foot starts from where it is.
+  double sz_dd = 0;
+  if (I.swing_z_jump != 0) {
+    const double ph = I.cfg.height_transition_swing_phase, u = std::clamp(tau / ph, 0.0, 1.0);
+    sz += I.swing_z_jump * (1 - u * u * (3 - 2 * u));
+    sz_dd = -I.swing_z_jump * 6 * u * (1 - u) / (ph * T);
+  }
   st.swing_target = {sx.p, sy.p, sz};
 
   // IK targets (world): stance foot pinned where it is, COM x/y where it is.
@@ -649,6 +670,15 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   tg.swing_foot.z() = p_st.z() + sz;
   tg.com.head<2>() = com.head<2>();
   tg.com.z() = p_st.z() + I.out(kComZ, tc);
+  double comz_d = 0;
+  if (I.com_z_jump != 0) {
+    // Height transition: the COM height moves from the last stance level to the new one.
+    const double ph = I.cfg.height_transition_com_phase, u = std::clamp(tau / ph, 0.0, 1.0);
+    tg.com.z() += I.com_z_jump * (1 - u * u * (3 - 2 * u));
+    comz_d = -I.com_z_jump * 6 * u * (1 - u) / (ph * T);
+  }
+  I.com_z_ref = tg.com.z();
+  I.have_com_z_ref = true;
   const double yaw_meas = s.q[I.base + 5];
   const double yaw_des = st.heading + mir * I.out(kYaw, tc);
   tg.torso_rpy = {mir * I.out(kRoll, tc), I.out(kPitch, tc) + I.cfg.torso_pitch_offset,
@@ -658,9 +688,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const Eigen::Vector2d rel(sx.p, sy.p);
   const Eigen::Vector2d rel_d(sx.dp_dtau * txy_rate / T, sy.dp_dtau * txy_rate / T);
   rt.swing_foot.head<2>() = R * rel_d + cmd.yaw_rate * Eigen::Vector2d(-(R * rel).y(), (R * rel).x());
-  rt.swing_foot.z() = sz_d;
+  rt.swing_foot.z() = sz_d + sz_dd;
   rt.com.head<2>() = com_v.head<2>();
-  rt.com.z() = I.outDot(kComZ, tc) / T;
+  rt.com.z() = I.outDot(kComZ, tc) / T + comz_d;
   rt.torso_rpy = {mir * I.outDot(kRoll, tc) / T, I.outDot(kPitch, tc) / T,
                   cmd.yaw_rate + mir * I.outDot(kYaw, tc) / T};
   // Joint tasks: the gait's joint outputs (mirrored in right stance); the hip yaws turn: the

@@ -69,6 +69,11 @@ void ControllerConfig::validate() const {
   require(min_phase > 0 && min_phase < 1, "min_phase", "a number in (0, 1)", min_phase);
   require(max_phase >= 1, "max_phase", "a number >= 1", max_phase);
   require(swing_z_descent_speed >= 0, "swing_z_descent_speed", "a number >= 0", swing_z_descent_speed);
+  require(height_transition_com_phase >= 0 && height_transition_com_phase <= 1.5, "height_transition_com_phase",
+          "a number in [0, 1.5]", height_transition_com_phase);
+  require(height_transition_swing_phase >= 0 && height_transition_swing_phase <= 1, "height_transition_swing_phase",
+          "a number in [0, 1]", height_transition_swing_phase);
+  require(height_transition_max >= 0, "height_transition_max", "a number >= 0", height_transition_max);
   require(swing_z_clearance >= 0, "swing_z_clearance", "a number >= 0", swing_z_clearance);
   require(heading_follow >= 0, "heading_follow", "a number >= 0", heading_follow);
   require(heading_follow_deadband >= 0, "heading_follow_deadband", "a number >= 0", heading_follow_deadband);
@@ -209,6 +214,9 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       else if (k == "swing_z_end_offset") c.swing_z_end_offset = dbl(v, k);
       else if (k == "swing_z_clearance") c.swing_z_clearance = dbl(v, k);
       else if (k == "swing_z_descent_speed") c.swing_z_descent_speed = dbl(v, k);
+      else if (k == "height_transition_com_phase") c.height_transition_com_phase = dbl(v, k);
+      else if (k == "height_transition_swing_phase") c.height_transition_swing_phase = dbl(v, k);
+      else if (k == "height_transition_max") c.height_transition_max = dbl(v, k);
       else if (k == "heading_follow") c.heading_follow = dbl(v, k);
       else if (k == "heading_follow_deadband") c.heading_follow_deadband = dbl(v, k);
       else if (k == "swing_z_hold_gain") c.swing_z_hold_gain = dbl(v, k);

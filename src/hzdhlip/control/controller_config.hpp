@@ -77,6 +77,13 @@ struct ControllerConfig {
   double swing_z_hold_start = 0.5;    // τ from which the hold ramps in (full at swing x/y's end)
   double swing_z_hold_max = 0.05;     // [m]
   double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
+  // Height transition at touchdown (uneven ground): the gait's COM height and swing height
+  // are relative to the stance foot, so a touchdown on a foot higher or lower than the last
+  // one makes both references jump. With these > 0 the jump is carried over and blended out
+  // smoothly (smoothstep) by the given phase τ; 0: off (the references jump).
+  double height_transition_com_phase = 0.0;    // COM height reference, blended out by this τ
+  double height_transition_swing_phase = 0.0;  // swing foot height reference, by this τ
+  double height_transition_max = 0.15;         // jumps larger than this are clipped [m]
   // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
   double stance_yaw_feedback = 0.0;   // 0: the stance hip yaw holds its touchdown angle (minus
                                       //   the heading's turn); 1: it holds the stance leg's world
