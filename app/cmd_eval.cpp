@@ -56,6 +56,7 @@ RunFn setupEval(CLI::App& sub) {
       out.vx_rmse = r.vx_rmse;
       out.final_x = r.final_position.x();
       out.final_y = r.final_position.y();
+      out.max_foothold_height = r.max_foothold_height;
       return out;
     };
     const auto outcomes = eval::runAll(specs, o->jobs, run, true);
@@ -72,7 +73,7 @@ RunFn setupEval(CLI::App& sub) {
         a.push_back({{"values", c.labels}, {"runs", c.runs}, {"successes", c.successes},
                      {"success_rate", c.success_rate}, {"falls", c.falls}, {"errors", c.errors},
                      {"mean_recovery_steps", c.mean_recovery_steps}, {"max_recovery_steps", c.max_recovery_steps},
-                     {"fall_reasons", c.fall_reasons}});
+                     {"max_foothold_height", c.max_foothold_height}, {"fall_reasons", c.fall_reasons}});
       }
       return a;
     };

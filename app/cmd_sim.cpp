@@ -7,6 +7,7 @@
 //
 // Scenario keys: docs/scenario-format.md. --json prints one object on stdout: fell,
 // fall_reason, safe_stop, sim_time, steps, vx_rmse, vy_rmse, yaw_rate_rmse, distance, final_position,
+// max_foothold_height (the highest foot contact point of the run, world z),
 // pushes [{t, recovered, recovery_steps}], realtime_factor, control_us_mean, control_us_max,
 // estimator {position_rms, velocity_rms, orientation_rms} (with estimator: kalman),
 // and outputs {plots: [...], video, tiles, log} (null for an output not asked for).
@@ -210,6 +211,7 @@ RunFn setupSim(CLI::App& sub) {
     j["yaw_rate_rmse"] = r.yaw_rate_rmse;
     j["distance"] = r.distance;
     j["final_position"] = {r.final_position.x(), r.final_position.y(), r.final_position.z()};
+    j["max_foothold_height"] = r.max_foothold_height;
     j["pushes"] = nlohmann::json::array();
     for (const auto& p : r.pushes) {
       j["pushes"].push_back({{"t", p.t}, {"recovered", p.recovered}, {"recovery_steps", p.recovery_steps}});

@@ -1,4 +1,4 @@
-# Rough terrain: the bundled rough-terrain scenario (0.2 m/s, pile of mats up to 0.11 m,
+# Rough terrain: the bundled rough-terrain scenario (0.2 m/s, pile of 1-2 cm mats up to 0.11 m,
 # Kalman estimator) over 20 terrain seeds.   hzdhlip eval data/sweeps/rough_terrain.yaml
 scenario: ../scenarios/rough_terrain.yaml
 repeats: 1

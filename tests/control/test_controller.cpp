@@ -467,6 +467,9 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
   expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");
   expectErrorNaming("heading_follow: -1\n", "heading_follow");
+  expectErrorNaming("height_transition_com_phase: -0.1\n", "height_transition_com_phase");
+  expectErrorNaming("height_transition_swing_phase: 2\n", "height_transition_swing_phase");
+  expectErrorNaming("height_transition_max: -1\n", "height_transition_max");
   EXPECT_EQ(loadControllerConfig(write("gain_scale_y: [0.9, 0.8]\n")).gain_scale.row(1), Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).
   const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();

@@ -2,6 +2,9 @@
 // terrain crossing (blind), and model mismatch. Each run is short; the figures asserted are
 // the flat-ground targets and "no fall".
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
 
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
@@ -66,6 +69,31 @@ controller: {swing_z_clearance: 0.02}   # without it a shin catches a step edge 
   EXPECT_FALSE(r.fell) << r.fall_reason;
   // The steps span x = 0.6 .. 2.2 m; the landing follows.
   EXPECT_GT(r.distance, 1.7);
+}
+
+// The bundled rough-terrain scenario (0.11 m pile of 1-2 cm mats, Kalman estimator) on one
+// of the seeds it was tuned on: crossed, standing on the mats (footholds above 2 cm); with
+// the height transition switched off the same pile is not crossed (the sweep: 6 of 20
+// against 19 of 20, docs/controller.md "Terrain").
+TEST(SimRobustness, BundledRoughTerrainCrossedWithTheHeightTransition) {
+  auto scenario = [](bool transition) {
+    YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "rough_terrain.yaml").string());
+    y["seed"] = 108;
+    if (!transition) {
+      y["controller"]["height_transition_com_phase"] = 0.0;
+      y["controller"]["height_transition_swing_phase"] = 0.0;
+    }
+    return parseScenario(YAML::Dump(y), transition ? "rough_108" : "rough_108_no_transition");
+  };
+  const SimResult with = simulate(setup(), scenario(true));
+  EXPECT_FALSE(with.fell) << with.fall_reason;
+  EXPECT_GT(with.final_position.x(), 2.0) << "on the pile beyond its first metre";
+  EXPECT_LT(std::abs(with.final_position.y()), 0.8);
+  EXPECT_GT(with.max_foothold_height, 0.02);
+  EXPECT_LT(with.max_foothold_height, 0.11 + 0.005);
+  EXPECT_GT(with.est_position_rms, 0.0) << "the estimator was in the loop";
+  const SimResult without = simulate(setup(), scenario(false));
+  EXPECT_TRUE(without.fell) << "the height transition is what crosses this pile";
 }
 
 TEST(SimRobustness, WalksWithTwentyPercentMassError) {

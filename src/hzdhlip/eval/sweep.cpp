@@ -219,7 +219,7 @@ namespace {
 nlohmann::json toJson(const RunOutcome& o) {
   return {{"ok", o.ok}, {"error", o.error}, {"fell", o.fell}, {"fall_reason", o.fall_reason}, {"pushes", o.pushes},
           {"recovered", o.recovered}, {"max_recovery_steps", o.max_recovery_steps}, {"vx_rmse", o.vx_rmse},
-          {"final_x", o.final_x}, {"final_y", o.final_y}};
+          {"final_x", o.final_x}, {"final_y", o.final_y}, {"max_foothold_height", o.max_foothold_height}};
 }
 
 RunOutcome fromJson(const std::string& text) {
@@ -236,6 +236,7 @@ RunOutcome fromJson(const std::string& text) {
     o.vx_rmse = j.at("vx_rmse");
     o.final_x = j.at("final_x");
     o.final_y = j.at("final_y");
+    o.max_foothold_height = j.at("max_foothold_height");
   } catch (const std::exception&) {
     o.ok = false;
     o.error = "worker returned no result (crashed?)";
@@ -357,6 +358,7 @@ std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSp
     const auto& o = outcomes[i];
     ++c.runs;
     if (!o.ok) ++c.errors;
+    if (o.ok) c.max_foothold_height = std::max(c.max_foothold_height, o.max_foothold_height);
     if (o.fell) {
       ++c.falls;
       c.fall_reasons.push_back("repeat " + std::to_string(specs[i].repeat) + ": " + o.fall_reason);

@@ -62,6 +62,7 @@ struct RunOutcome {
   int max_recovery_steps = 0;       // over the recovered pushes
   double vx_rmse = 0;
   double final_x = 0, final_y = 0;  // the torso at the end of the run (world) [m]
+  double max_foothold_height = 0;   // highest foot contact point of the run (world z) [m]
   bool success(int max_steps = -1) const {
     return ok && !fell && recovered == pushes && (max_steps <= 0 || pushes == 0 || max_recovery_steps <= max_steps);
   }
@@ -73,6 +74,7 @@ struct CellSummary {
   double success_rate = 0;
   double mean_recovery_steps = 0;   // over recovered pushes
   int max_recovery_steps = 0;
+  double max_foothold_height = 0;   // over the cell's runs [m]
   std::vector<std::string> fall_reasons;  // one per fallen run: "repeat R: reason"
 };
 

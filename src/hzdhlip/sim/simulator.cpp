@@ -122,7 +122,10 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     for (int i = 0; i < d->ncon; ++i) {
       const mjContact& c = d->contact[i];
       for (int s = 0; s < 2; ++s) {
-        if (c.geom1 == foot_geom[s] || c.geom2 == foot_geom[s]) state.contact[s] = true;
+        if (c.geom1 == foot_geom[s] || c.geom2 == foot_geom[s]) {
+          state.contact[s] = true;
+          res.max_foothold_height = std::max(res.max_foothold_height, c.pos[2]);
+        }
       }
     }
   };

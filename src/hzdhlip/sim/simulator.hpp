@@ -55,6 +55,7 @@ struct SimResult {
   double vx_rmse = 0, vy_rmse = 0, yaw_rate_rmse = 0;  // [m/s], [m/s], [rad/s]
   double distance = 0;      // [m]
   Eigen::Vector3d final_position = Eigen::Vector3d::Zero();  // the torso's, at the end (world) [m]
+  double max_foothold_height = 0;  // highest contact point of a foot over the run (world z) [m]
   std::vector<PushResult> pushes;
   double realtime_factor = 0;
   double control_us_mean = 0, control_us_max = 0;
