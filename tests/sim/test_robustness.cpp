@@ -71,6 +71,21 @@ controller: {swing_z_clearance: 0.02}   # without it a shin catches a step edge 
   EXPECT_GT(r.distance, 1.7);
 }
 
+// The controller issue's flat-ground push target with the estimator in the loop: the bundled
+// 60 N x 0.1 s lateral push (push_lateral.yaml), with the state from the Kalman filter instead
+// of the simulator, is recovered within 4 steps (measured: 4, as with the true state).
+TEST(SimRobustness, BundledLateralPushWithTheKalmanEstimatorWithinFourSteps) {
+  YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "push_lateral.yaml").string());
+  y["estimator"] = "kalman";
+  const SimResult r = simulate(setup(), parseScenario(YAML::Dump(y), "push_lateral_kalman"));
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_TRUE(r.pushes[0].recovered);
+  EXPECT_LE(r.pushes[0].recovery_steps, 4);
+  EXPECT_GT(r.est_position_rms, 0.0);
+  EXPECT_LT(r.est_velocity_rms, 0.03);
+}
+
 // The bundled rough-terrain scenario (0.11 m pile of 1-2 cm mats, Kalman estimator) on one
 // of the seeds it was tuned on: crossed, standing on the mats (footholds above 2 cm); with
 // the height transition switched off the same pile is not crossed (the sweep: 6 of 20
