@@ -27,6 +27,16 @@ const bool kRequired[kNumStd] = {true, false, false, false, true, true, true};
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
+// A jump carried over at τ = 0 and faded out by smoothstep over τ ∈ [0, phase]: its value
+// and its time rate (step period T) at phase tau.
+struct Fade {
+  double value, rate;
+};
+Fade fadeOut(double jump, double tau, double phase, double T) {
+  const double u = std::clamp(tau / phase, 0.0, 1.0);
+  return {jump * (1 - u * u * (3 - 2 * u)), -jump * 6 * u * (1 - u) / (phase * T)};
+}
+
 Eigen::Matrix2d rot2(double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
   Eigen::Matrix2d R;
@@ -655,12 +665,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
           ramp * ramp * (3 - 2 * ramp);
   }
   // Height transition (uneven ground): the swing foot starts from where it is.
-  double sz_dd = 0;
-  if (I.swing_z_jump != 0) {
-    const double ph = I.cfg.height_transition_swing_phase, u = std::clamp(tau / ph, 0.0, 1.0);
-    sz += I.swing_z_jump * (1 - u * u * (3 - 2 * u));
-    sz_dd = -I.swing_z_jump * 6 * u * (1 - u) / (ph * T);
-  }
+  const Fade sw_fade = I.swing_z_jump != 0 ? fadeOut(I.swing_z_jump, tau, I.cfg.height_transition_swing_phase, T)
+                                           : Fade{0, 0};
+  sz += sw_fade.value;
   st.swing_target = {sx.p, sy.p, sz};
 
   // IK targets (world): stance foot pinned where it is, COM x/y where it is.
@@ -670,13 +677,10 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   tg.swing_foot.z() = p_st.z() + sz;
   tg.com.head<2>() = com.head<2>();
   tg.com.z() = p_st.z() + I.out(kComZ, tc);
-  double comz_d = 0;
-  if (I.com_z_jump != 0) {
-    // Height transition: the COM height moves from the last stance level to the new one.
-    const double ph = I.cfg.height_transition_com_phase, u = std::clamp(tau / ph, 0.0, 1.0);
-    tg.com.z() += I.com_z_jump * (1 - u * u * (3 - 2 * u));
-    comz_d = -I.com_z_jump * 6 * u * (1 - u) / (ph * T);
-  }
+  // Height transition: the COM height moves from the last stance level to the new one.
+  const Fade com_fade = I.com_z_jump != 0 ? fadeOut(I.com_z_jump, tau, I.cfg.height_transition_com_phase, T)
+                                          : Fade{0, 0};
+  tg.com.z() += com_fade.value;
   I.com_z_ref = tg.com.z();
   I.have_com_z_ref = true;
   const double yaw_meas = s.q[I.base + 5];
@@ -688,9 +692,9 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   const Eigen::Vector2d rel(sx.p, sy.p);
   const Eigen::Vector2d rel_d(sx.dp_dtau * txy_rate / T, sy.dp_dtau * txy_rate / T);
   rt.swing_foot.head<2>() = R * rel_d + cmd.yaw_rate * Eigen::Vector2d(-(R * rel).y(), (R * rel).x());
-  rt.swing_foot.z() = sz_d + sz_dd;
+  rt.swing_foot.z() = sz_d + sw_fade.rate;
   rt.com.head<2>() = com_v.head<2>();
-  rt.com.z() = I.outDot(kComZ, tc) / T + comz_d;
+  rt.com.z() = I.outDot(kComZ, tc) / T + com_fade.rate;
   rt.torso_rpy = {mir * I.outDot(kRoll, tc) / T, I.outDot(kPitch, tc) / T,
                   cmd.yaw_rate + mir * I.outDot(kYaw, tc) / T};
   // Joint tasks: the gait's joint outputs (mirrored in right stance); the hip yaws turn: the
