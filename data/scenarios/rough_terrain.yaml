@@ -6,7 +6,9 @@
 # 0.11 m maximum). On this pile the path rises at most to about 3-5 cm: `hzdhlip sim --json`
 # reports the highest foothold of a run as max_foothold_height. With the generator's default
 # 2-4 cm mats the landing shin catches mat edges and the pile is NOT crossed
-# (data/sweeps/rough_terrain_thick_mats.yaml; docs/controller.md "Terrain").
+# (data/sweeps/rough_terrain_thick_mats.yaml; docs/controller.md "Terrain"). A taller pile of
+# the same mats (terrain.stacking 0.5, data/sweeps/rough_terrain_stacked.yaml) is crossed on
+# 8 of 20 seeds only.
 #
 # For unknown terrain the controller lifts the swing foot 3 cm higher mid-step, keeps
 # lowering it (0.5 m/s) after the nominal end of the step until it lands (a step down),

@@ -108,6 +108,56 @@ TEST(Terrain, SlopeAndStepsHeights) {
   EXPECT_NEAR(terrainHeight(st, 1.6, 0), 0.10, 1e-12);
 }
 
+// The highest point of a pile and of its middle strip |y| <= 0.12 m (where the robot walks),
+// on a 1 cm grid.
+struct PileHeights {
+  double region = 0, path = 0;
+};
+PileHeights pileHeights(const std::vector<TerrainBox>& boxes) {
+  PileHeights h;
+  for (double x = 0.5; x < 5.5; x += 0.01) {
+    for (double y = -0.8; y <= 0.8; y += 0.01) {
+      const double z = terrainHeight(boxes, x, y);
+      h.region = std::max(h.region, z);
+      if (std::abs(y) <= 0.12) h.path = std::max(h.path, z);
+    }
+  }
+  return h;
+}
+
+// stacking: mats dropped onto mats make a taller pile of the same 1-2 cm mats (measured over
+// seeds 100-103: 3.7-4.7 cm without, 6.4-8.0 cm with stacking 0.5), still one mat per edge;
+// stacking 0 leaves the pile as it was (the random sequence is unchanged).
+TEST(Terrain, StackingMakesATallerPileOfTheSameMats) {
+  double plain = 0, stacked = 0;
+  for (unsigned seed = 100; seed < 104; ++seed) {
+    TerrainSpec s = rough(seed);
+    s.mat_thickness[0] = 0.01;
+    s.mat_thickness[1] = 0.02;
+    const auto a = generateTerrain(s);
+    s.stacking = 0.5;
+    const auto b = generateTerrain(s);
+    const PileHeights ha = pileHeights(a), hb = pileHeights(b);
+    plain += ha.region / 4;
+    stacked += hb.region / 4;
+    EXPECT_LE(hb.region, 0.11 + 1e-12);
+    int cliffs = 0;
+    for (double x = 1.0; x < 5.0; x += 0.005) {
+      for (double y = -0.8; y < 0.8; y += 0.05) {
+        if (std::abs(terrainHeight(b, x + 0.005, y) - terrainHeight(b, x, y)) > 0.02 + 1e-9) ++cliffs;
+      }
+    }
+    EXPECT_LT(cliffs, 40) << "seed " << seed;
+  }
+  EXPECT_GT(stacked, plain + 0.02) << "mean highest point " << stacked << " against " << plain;
+  // With stacking 0 the piles are those every figure so far was measured on: seed 100 of the
+  // 1-2 cm mats has 47 mats (pinned; a change of the random sequence would change it).
+  TerrainSpec s0 = rough(100);
+  s0.mat_thickness[0] = 0.01;
+  s0.mat_thickness[1] = 0.02;
+  EXPECT_EQ(generateTerrain(s0).size(), 47u);
+}
+
 TEST(Terrain, ParseErrorsNameTheKey) {
   auto expectError = [](const std::string& yaml, const std::string& needle) {
     testing::expectInputErrorNaming([&] { parseTerrain(YAML::Load(yaml), "s.yaml"); }, needle, yaml);
@@ -117,6 +167,7 @@ TEST(Terrain, ParseErrorsNameTheKey) {
   expectError("{type: rough, angle: 0.1}", "unknown key 'angle'");
   expectError("{seed: 1}", "missing key 'type'");
   expectError("{type: slope, angle: 2}", "terrain.angle");
+  expectError("{type: rough, stacking: 1.5}", "terrain.stacking");
   EXPECT_EQ(parseTerrain(YAML::Load("{type: rough, seed: 5, max_height: 0.08}"), "s").max_height, 0.08);
 }
 

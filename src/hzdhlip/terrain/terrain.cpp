@@ -57,7 +57,7 @@ TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where) {
       s.type = TerrainSpec::Type::Flat;
     } else if (type == "rough") {
       s.type = TerrainSpec::Type::Rough;
-      allowed.insert({"seed", "max_height", "mats", "mat_size", "mat_thickness", "region_x", "region_y"});
+      allowed.insert({"seed", "max_height", "mats", "mat_size", "mat_thickness", "region_x", "region_y", "stacking"});
     } else if (type == "slope") {
       s.type = TerrainSpec::Type::Slope;
       allowed.insert({"angle", "start"});
@@ -83,6 +83,12 @@ TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where) {
     if (node["region_x"]) readRange(node["region_x"], s.region_x, w + ".region_x");
     if (node["region_y"]) readRange(node["region_y"], s.region_y, w + ".region_y");
     if (s.mat_size[0] <= 0 || s.mat_thickness[0] <= 0) throw InputError(w + ": mat sizes must be positive");
+    if (node["stacking"]) {
+      s.stacking = node["stacking"].as<double>();
+      if (!(s.stacking >= 0 && s.stacking <= 1)) {
+        throw InputError(w + ".stacking: expected a probability in [0, 1], got " + node["stacking"].as<std::string>());
+      }
+    }
     if (node["angle"]) {
       s.angle = node["angle"].as<double>();
       if (!std::isfinite(s.angle) || std::abs(s.angle) > 0.5) {
@@ -141,9 +147,25 @@ std::vector<TerrainBox> generateTerrain(const TerrainSpec& spec) {
       // Attempts: most random placements bridge two levels and are rejected.
       const int attempts = spec.mats;
       for (int i = 0; i < attempts; ++i) {
-        const double cx = uniform(spec.region_x), cy = uniform(spec.region_y);
+        double cx = uniform(spec.region_x), cy = uniform(spec.region_y);
         double sx = uniform(spec.mat_size), sy = uniform(spec.mat_size);
-        const double yaw = uniform(yaw_range), thick = uniform(spec.mat_thickness);
+        double yaw = uniform(yaw_range);
+        const double thick = uniform(spec.mat_thickness);
+        // Stacking: with this probability the mat is dropped onto a mat already placed: 0.55 to
+        // 0.9 of its size, turned by up to 0.4 rad against it, its centre where it still fits
+        // on that mat's top face, as mats thrown onto a pile come to rest on it.
+        if (spec.stacking > 0 && !boxes.empty() && std::uniform_real_distribution<double>(0, 1)(rng) < spec.stacking) {
+          const TerrainBox& on = boxes[std::uniform_int_distribution<size_t>(0, boxes.size() - 1)(rng)];
+          const double shrink[2] = {0.55, 0.9}, turn[2] = {-0.4, 0.4};
+          sx = std::max(0.15, 2 * on.half.x() * uniform(shrink));
+          sy = std::max(0.15, 2 * on.half.y() * uniform(shrink));
+          yaw = on.yaw + uniform(turn);
+          const double ru[2] = {-1, 1};
+          const double u = uniform(ru) * std::max(0.0, on.half.x() - sx / 2);
+          const double v = uniform(ru) * std::max(0.0, on.half.y() - sy / 2);
+          cx = on.pos.x() + std::cos(on.yaw) * u - std::sin(on.yaw) * v;
+          cy = on.pos.y() + std::sin(on.yaw) * u + std::cos(on.yaw) * v;
+        }
         // A mat lies flat: on bare ground, or fully on mats of one level (5 x 5 samples of
         // its footprint all at the same height). A mat that would bridge two levels is not
         // placed, so every edge of the pile is one mat thick, as in a pile of real mats.

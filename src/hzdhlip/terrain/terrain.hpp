@@ -10,7 +10,10 @@
 //   dropped one after the other: each rests on the highest mat already under its footprint
 //   (sampled on a 5 x 5 grid) and is skipped if its top would exceed `max_height`. Each mat is
 //   modelled as a solid block from the ground to its top (no overhangs to catch a foot
-//   under). The same seed gives the same pile.
+//   under). With probability `stacking` a mat is instead dropped onto a mat already placed
+//   (0.55-0.9 of its size, turned by up to 0.4 rad, where it fits on its top face): the pile
+//   gets taller (1-2 cm mats: highest point about 4 cm without, 6-9 cm with stacking 0.5).
+//   The same seed gives the same pile.
 // slope: a plane rising at `angle` [rad] (negative: descending) from x = `start`.
 // steps: `count` steps up of `height` and `depth` from x = `start`, then a landing.
 #pragma once
@@ -37,6 +40,7 @@ struct TerrainSpec {
   double mat_thickness[2] = {0.02, 0.04};      // [m]
   double region_x[2] = {1.0, 5.0};             // [m] (flat ground first: the robot starts at x = 0)
   double region_y[2] = {-0.8, 0.8};            // [m]
+  double stacking = 0.0;                       // probability that a mat is dropped onto a placed mat
   // slope
   double angle = 0.0;                          // [rad]
   // slope and steps
