@@ -89,11 +89,11 @@ RunFn setupEval(CLI::App& sub) {
     }
     std::ostringstream csv;
     for (const auto& n : names) csv << n << ",";
-    csv << "runs,successes,success_rate,falls,errors,mean_recovery_steps,max_recovery_steps\n";
+    csv << "runs,successes,success_rate,falls,errors,mean_recovery_steps,max_recovery_steps,max_foothold_height\n";
     for (const auto& c : cells) {
       for (const auto& l : c.labels) csv << '"' << l << "\",";
       csv << c.runs << "," << c.successes << "," << c.success_rate << "," << c.falls << "," << c.errors << ","
-          << c.mean_recovery_steps << "," << c.max_recovery_steps << "\n";
+          << c.mean_recovery_steps << "," << c.max_recovery_steps << "," << c.max_foothold_height << "\n";
     }
     if (!o->out.empty()) writeFileAtomic(o->out, [&](std::ostream& f) { f << csv.str(); });
     for (size_t i = 0; i < specs.size(); ++i) {
@@ -106,14 +106,15 @@ RunFn setupEval(CLI::App& sub) {
         std::cout << std::left;
         for (const auto& n : cols) std::cout << std::setw(16) << n;
         std::cout << std::setw(8) << "runs" << std::setw(10) << "success" << std::setw(8) << "falls"
-                  << std::setw(12) << "recovery" << "\n";
+                  << std::setw(16) << "recovery" << "foothold [m]" << "\n";
         for (const auto& c : rows) {
           for (const auto& l : c.labels) std::cout << std::setw(16) << l;
           std::ostringstream rate, rec;
           rate << std::fixed << std::setprecision(0) << 100 * c.success_rate << "%";
           rec << std::fixed << std::setprecision(1) << c.mean_recovery_steps << " (max " << c.max_recovery_steps << ")";
           std::cout << std::setw(8) << c.runs << std::setw(10) << rate.str() << std::setw(8) << c.falls
-                    << std::setw(12) << rec.str() << "\n";
+                    << std::setw(16) << rec.str() << std::fixed << std::setprecision(3) << c.max_foothold_height
+                    << std::defaultfloat << "\n";
         }
       };
       table(names, cells);

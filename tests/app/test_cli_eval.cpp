@@ -4,6 +4,7 @@
 
 #include "cli_run.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -32,11 +33,14 @@ axes:
   for (const auto& c : j["cells"]) {
     EXPECT_EQ(c["runs"], 2);
     EXPECT_EQ(c["errors"], 0);
+    // Flat ground: the highest foot contact is the floor.
+    EXPECT_LT(std::abs(c["max_foothold_height"].get<double>()), 0.005);
   }
   std::ifstream table(csv);
   std::string header;
   std::getline(table, header);
   EXPECT_EQ(header.rfind("vx,runs,successes,success_rate", 0), 0u) << header;
+  EXPECT_NE(header.find(",max_foothold_height"), std::string::npos) << header;
 }
 
 TEST(CliEval, BadSweepsExitWithCode2AndWriteNothing) {
