@@ -264,6 +264,75 @@ TEST(ControlController, TouchdownHoldRaisesTheSwingFootFarFromItsStep) {
   EXPECT_GT(checked, 50);
 }
 
+// Height transition: a touchdown on a foot 2 cm higher than the last stance foot. Without it
+// the swing and COM height references jump at τ = 0 (they are relative to the new stance
+// foot); with it they start where they were and the jump fades out by smoothstep over
+// τ ∈ [0, phase]. Two controllers see the same state: a standing robot whose right foot is
+// lifted (knee bent) and lands at τ = 0.9 without moving.
+TEST(ControlController, HeightTransitionCarriesTheReferencesOverATouchdown) {
+  const auto& a = adam();
+  ControllerConfig off = defaultControllerConfig();
+  ControllerConfig on = off;
+  on.height_transition_com_phase = 1.0;
+  on.height_transition_swing_phase = 0.5;
+  Controller c0(a.model, a.robot, a.lib, off), c1(a.model, a.robot, a.lib, on);
+  RobotState s = standingState();
+  s.q[a.model.coordinate("right_knee_pitch")] += 0.25;
+  s.q[a.model.coordinate("right_hip_pitch")] -= 0.125;
+  s.contact[1] = false;
+  c0.reset(s);
+  c1.reset(s);
+  Eigen::VectorXd tau(a.model.nu);
+  dyn::Data<double> d(a.model);
+  auto comZ = [&](const Controller& c) {
+    dyn::forwardKinematics(a.model, d, c.targetPositions());
+    return dyn::comPosition(a.model, d).z();
+  };
+  const double T = a.lib.gaits.front().period;
+  double com_before = 0, left_z = 0;
+  int k = 0;
+  for (; c1.status().steps == 0 && k < 400; ++k) {
+    s.t = 0.001 * k;
+    s.contact[1] = s.t >= 0.9 * T;
+    if (c1.status().steps == 0) {
+      com_before = comZ(c1);
+      left_z = c1.status().stance_foot.z();
+    }
+    c0.update(s, {0.0, 0.0, 0.0}, tau);
+    c1.update(s, {0.0, 0.0, 0.0}, tau);
+  }
+  ASSERT_EQ(c1.status().steps, 1);
+  ASSERT_EQ(c0.status().steps, 1);
+  ASSERT_EQ(c1.status().stance, Side::Right);
+  const double rise = c1.status().stance_foot.z() - left_z;
+  ASSERT_GT(rise, 0.015) << "the right foot is higher";
+  // At τ = 0: the swing target is where the (left) swing foot is, rise below the new stance
+  // foot; without the transition it is the gait's start height.
+  EXPECT_NEAR(c1.status().swing_target.z(), -rise, 1e-9);
+  EXPECT_LT(std::abs(c0.status().swing_target.z()), 0.005);
+  // The COM target stays at the last stance's height (through the IK); without the transition
+  // it jumps up by about the rise.
+  EXPECT_NEAR(comZ(c1), com_before, 2e-3);
+  EXPECT_GT(comZ(c0) - com_before, 0.5 * rise);
+  // The fade: jump · (1 − smoothstep(τ / phase)), gone from τ = phase on.
+  const double jump = c1.status().swing_target.z() - c0.status().swing_target.z();
+  const double t0 = s.t;
+  s.contact[0] = false;  // the left foot is now the swing foot, in the air
+  int checked = 0;
+  for (int j = 1; j <= 200; ++j) {
+    s.t = t0 + 0.001 * j;
+    c0.update(s, {0.0, 0.0, 0.0}, tau);
+    c1.update(s, {0.0, 0.0, 0.0}, tau);
+    ASSERT_EQ(c1.status().steps, 1);
+    const double u = std::min(1.0, c1.status().tau / on.height_transition_swing_phase);
+    EXPECT_NEAR(c1.status().swing_target.z() - c0.status().swing_target.z(), jump * (1 - u * u * (3 - 2 * u)), 1e-9)
+        << "tau " << c1.status().tau;
+    ++checked;
+  }
+  EXPECT_GT(c1.status().tau, on.height_transition_swing_phase);
+  EXPECT_EQ(checked, 200);
+}
+
 // Heading follow: with the torso held yawed by 0.3 rad, the heading frame converges to the
 // yaw minus the deadband at the set rate, and stays put when the option is off.
 TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
