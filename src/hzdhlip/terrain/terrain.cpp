@@ -154,15 +154,15 @@ std::vector<TerrainBox> generateTerrain(const TerrainSpec& spec) {
         // Stacking: with this probability the mat is dropped onto a mat already placed: 0.55 to
         // 0.9 of its size, turned by up to 0.4 rad against it, its centre where it still fits
         // on that mat's top face, as mats thrown onto a pile come to rest on it.
-        if (spec.stacking > 0 && !boxes.empty() && std::uniform_real_distribution<double>(0, 1)(rng) < spec.stacking) {
+        const double unit[2] = {0.0, 1.0}, sym[2] = {-1.0, 1.0};
+        if (spec.stacking > 0 && !boxes.empty() && uniform(unit) < spec.stacking) {
           const TerrainBox& on = boxes[std::uniform_int_distribution<size_t>(0, boxes.size() - 1)(rng)];
           const double shrink[2] = {0.55, 0.9}, turn[2] = {-0.4, 0.4};
           sx = std::max(0.15, 2 * on.half.x() * uniform(shrink));
           sy = std::max(0.15, 2 * on.half.y() * uniform(shrink));
           yaw = on.yaw + uniform(turn);
-          const double ru[2] = {-1, 1};
-          const double u = uniform(ru) * std::max(0.0, on.half.x() - sx / 2);
-          const double v = uniform(ru) * std::max(0.0, on.half.y() - sy / 2);
+          const double u = uniform(sym) * std::max(0.0, on.half.x() - sx / 2);
+          const double v = uniform(sym) * std::max(0.0, on.half.y() - sy / 2);
           cx = on.pos.x() + std::cos(on.yaw) * u - std::sin(on.yaw) * v;
           cy = on.pos.y() + std::sin(on.yaw) * u + std::cos(on.yaw) * v;
         }
