@@ -1,5 +1,6 @@
 // Terrain generation: reproducibility, bounds, and the MuJoCo scene against our height model
 // (rays cast in MuJoCo hit the terrain where terrainHeight says it is).
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -158,6 +159,71 @@ TEST(Terrain, StackingMakesATallerPileOfTheSameMats) {
   EXPECT_EQ(generateTerrain(s0).size(), 47u);
 }
 
+// layout mound: layers of mats build one hill whose top is at max_height (within the
+// thinnest mat: the last layer fills the gap when a mat fits in it), on the middle strip
+// where the robot walks. Every point of the pile is at one of the layers' levels, a mat of
+// layer k lies on the top of layer k - 1 at every corner, all mats lie inside the region,
+// and the top layer's inside the peak footprint around the region's centre.
+TEST(Terrain, MoundClimbsToTheMaximumHeightInLayers) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    TerrainSpec s = rough(seed);
+    s.layout = TerrainSpec::Layout::Mound;
+    s.mats = 300;
+    s.mat_thickness[0] = 0.01;
+    s.mat_thickness[1] = 0.02;
+    s.peak_size[0] = 0.8;
+    s.peak_size[1] = 0.8;
+    const auto boxes = generateTerrain(s);
+    ASSERT_FALSE(boxes.empty());
+    std::vector<double> levels{0.0};
+    for (const auto& b : boxes) {
+      const double top = b.pos.z() + b.half.z();
+      if (std::abs(top - levels.back()) > 1e-9) {
+        EXPECT_GT(top, levels.back() + s.mat_thickness[0] - 1e-9) << "seed " << seed << ": layers go up";
+        EXPECT_LT(top, levels.back() + s.mat_thickness[1] + 1e-9) << "seed " << seed;
+        levels.push_back(top);
+      }
+    }
+    EXPECT_GE(levels.size(), 6u) << "seed " << seed;
+    const PileHeights h = pileHeights(boxes);
+    EXPECT_LE(h.region, 0.11 + 1e-12) << "seed " << seed;
+    EXPECT_GT(h.path, 0.11 - s.mat_thickness[0] - 1e-9) << "seed " << seed << ": the path climbs the hill";
+    for (double x = 0.5; x < 5.5; x += 0.013) {
+      for (double y = -0.9; y <= 0.9; y += 0.017) {
+        const double z = terrainHeight(boxes, x, y);
+        EXPECT_TRUE(std::any_of(levels.begin(), levels.end(), [z](double l) { return std::abs(z - l) < 1e-9; }))
+            << "seed " << seed << ": height " << z << " at (" << x << ", " << y << ") is no layer's level";
+      }
+    }
+    for (const auto& b : boxes) {
+      const double top = b.pos.z() + b.half.z();
+      const size_t k = std::find_if(levels.begin(), levels.end(), [top](double l) { return std::abs(top - l) < 1e-9; }) -
+                       levels.begin();
+      const double c = std::cos(b.yaw), sn = std::sin(b.yaw);
+      for (double u : {-1.0, 1.0}) {
+        for (double v : {-1.0, 1.0}) {
+          const double lx = u * (b.half.x() - 1e-6), ly = v * (b.half.y() - 1e-6);
+          const double x = b.pos.x() + c * lx - sn * ly, y = b.pos.y() + sn * lx + c * ly;
+          EXPECT_GE(terrainHeight(boxes, x, y), levels[k - 1] - 1e-9) << "seed " << seed << ": a corner overhangs";
+          EXPECT_TRUE(x >= s.region_x[0] - 1e-9 && x <= s.region_x[1] + 1e-9 && y >= s.region_y[0] - 1e-9 &&
+                      y <= s.region_y[1] + 1e-9)
+              << "seed " << seed << ": corner (" << x << ", " << y << ") outside the region";
+          if (k + 1 == levels.size()) {
+            EXPECT_LE(std::abs(x - 3.0), 0.4 + 1e-9) << "seed " << seed << ": the top layer outside the peak";
+            EXPECT_LE(std::abs(y), 0.4 + 1e-9) << "seed " << seed;
+          }
+        }
+      }
+    }
+  }
+  // Reproducible from the seed.
+  TerrainSpec s = rough(7);
+  s.layout = TerrainSpec::Layout::Mound;
+  const auto a = generateTerrain(s), b = generateTerrain(s);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].pos, b[i].pos);
+}
+
 TEST(Terrain, ParseErrorsNameTheKey) {
   auto expectError = [](const std::string& yaml, const std::string& needle) {
     testing::expectInputErrorNaming([&] { parseTerrain(YAML::Load(yaml), "s.yaml"); }, needle, yaml);
@@ -168,6 +234,11 @@ TEST(Terrain, ParseErrorsNameTheKey) {
   expectError("{seed: 1}", "missing key 'type'");
   expectError("{type: slope, angle: 2}", "terrain.angle");
   expectError("{type: rough, stacking: 1.5}", "terrain.stacking");
+  expectError("{type: rough, layout: heap}", "terrain.layout");
+  expectError("{type: rough, layout: mound, stacking: 0.5}", "stacking applies to layout scatter");
+  expectError("{type: rough, layout: mound, peak_size: [0.5]}", "terrain.peak_size");
+  expectError("{type: rough, layout: mound, peak_size: [0.5, -1]}", "terrain.peak_size");
+  EXPECT_EQ(parseTerrain(YAML::Load("{type: rough, layout: mound, peak_size: [1, 0.7]}"), "s").peak_size[1], 0.7);
   EXPECT_EQ(parseTerrain(YAML::Load("{type: rough, seed: 5, max_height: 0.08}"), "s").max_height, 0.08);
 }
 

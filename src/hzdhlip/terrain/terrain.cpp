@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -32,6 +33,78 @@ double positive(const YAML::Node& n, const std::string& key, bool allow_zero = f
   return v;
 }
 
+// Whether a mat of size sx x sy at (cx, cy, yaw) lies flat on the boxes: 5 x 5 samples of its
+// footprint all at one height (returned in `base`), or, when `levels` is not empty, each at one
+// of those heights (a layer's mats may overlap each other on the layer below). The mat is
+// shrunk (to 0.8 of its size, at most 5 times, not below 0.15 m) until it fits, as smaller
+// mats end up on top of a real pile.
+bool settle(const std::vector<TerrainBox>& boxes, double cx, double cy, double yaw, double& sx, double& sy,
+            const std::vector<double>& levels, double& base) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  for (int shrink = 0; shrink <= 5 && std::min(sx, sy) >= 0.15; ++shrink) {
+    if (shrink > 0) {
+      sx *= 0.8;
+      sy *= 0.8;
+    }
+    base = -1;
+    bool flat = true;
+    for (int a = 0; a < 5 && flat; ++a) {
+      for (int b = 0; b < 5 && flat; ++b) {
+        const double u = (a / 4.0 - 0.5) * sx, v = (b / 4.0 - 0.5) * sy;
+        const double h = terrainHeight(boxes, cx + c * u - s * v, cy + s * u + c * v);
+        if (levels.empty()) {
+          if (base < 0) base = h;
+          flat = std::abs(h - base) < 1e-9;
+        } else {
+          flat = std::any_of(levels.begin(), levels.end(), [h](double l) { return std::abs(h - l) < 1e-9; });
+        }
+      }
+    }
+    if (flat) return true;
+  }
+  return false;
+}
+
+// layout mound (see terrain.hpp): layers of mats, each on the one below, in footprints that
+// shrink from the region to peak_size, up to max_height. Each layer gets mats / layers mats
+// (at most 10 times as many attempts: most land off the layer below).
+void addMound(const TerrainSpec& spec, std::mt19937& rng, std::vector<TerrainBox>& boxes) {
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const double mean_thickness = 0.5 * (spec.mat_thickness[0] + spec.mat_thickness[1]);
+  const int layers = std::max(1, static_cast<int>(std::floor(spec.max_height / mean_thickness + 1e-9)));
+  const int per_layer = std::max(1, spec.mats / layers);
+  const double cx0 = 0.5 * (spec.region_x[0] + spec.region_x[1]), cy0 = 0.5 * (spec.region_y[0] + spec.region_y[1]);
+  const double hx0 = 0.5 * (spec.region_x[1] - spec.region_x[0]), hy0 = 0.5 * (spec.region_y[1] - spec.region_y[0]);
+  double level = 0;
+  for (int k = 0;; ++k) {
+    double thick = uniform(spec.mat_thickness[0], spec.mat_thickness[1]);
+    // The last layer fills the gap to max_height when a mat of the thickness range fits in it.
+    if (level + thick > spec.max_height + 1e-12) thick = spec.max_height - level;
+    if (thick < spec.mat_thickness[0] - 1e-12) break;
+    const double f = layers > 1 ? std::min(1.0, k / static_cast<double>(layers - 1)) : 1.0;
+    const double hx = std::max(0.0, (1 - f) * hx0 + f * 0.5 * spec.peak_size[0]);
+    const double hy = std::max(0.0, (1 - f) * hy0 + f * 0.5 * spec.peak_size[1]);
+    const double top = level + thick;
+    int placed = 0;
+    for (int i = 0; i < 10 * per_layer && placed < per_layer; ++i) {
+      const double cx = cx0 + uniform(-hx, hx), cy = cy0 + uniform(-hy, hy);
+      double sx = uniform(spec.mat_size[0], spec.mat_size[1]), sy = uniform(spec.mat_size[0], spec.mat_size[1]);
+      const double yaw = uniform(0.0, M_PI);
+      // The whole mat within the layer's footprint, so that the layers' edges are spread
+      // over the hill's flanks instead of crowding around its centre.
+      const double ex = 0.5 * (std::abs(std::cos(yaw)) * sx + std::abs(std::sin(yaw)) * sy);
+      const double ey = 0.5 * (std::abs(std::sin(yaw)) * sx + std::abs(std::cos(yaw)) * sy);
+      if (std::abs(cx - cx0) + ex > hx + 1e-9 || std::abs(cy - cy0) + ey > hy + 1e-9) continue;
+      double base = 0;
+      if (!settle(boxes, cx, cy, yaw, sx, sy, {level, top}, base)) continue;
+      boxes.push_back({Eigen::Vector3d(cx, cy, top / 2), Eigen::Vector3d(sx / 2, sy / 2, top / 2), yaw, 0});
+      ++placed;
+    }
+    if (placed == 0) break;
+    level = top;
+  }
+}
+
 }  // namespace
 
 const char* terrainTypeName(TerrainSpec::Type t) {
@@ -57,7 +130,8 @@ TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where) {
       s.type = TerrainSpec::Type::Flat;
     } else if (type == "rough") {
       s.type = TerrainSpec::Type::Rough;
-      allowed.insert({"seed", "max_height", "mats", "mat_size", "mat_thickness", "region_x", "region_y", "stacking"});
+      allowed.insert({"seed", "max_height", "mats", "mat_size", "mat_thickness", "region_x", "region_y", "stacking",
+                      "layout", "peak_size"});
     } else if (type == "slope") {
       s.type = TerrainSpec::Type::Slope;
       allowed.insert({"angle", "start"});
@@ -88,6 +162,24 @@ TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where) {
       if (!(s.stacking >= 0 && s.stacking <= 1)) {
         throw InputError(w + ".stacking: expected a probability in [0, 1], got " + node["stacking"].as<std::string>());
       }
+    }
+    if (node["layout"]) {
+      const auto layout = node["layout"].as<std::string>();
+      if (layout == "scatter") {
+        s.layout = TerrainSpec::Layout::Scatter;
+      } else if (layout == "mound") {
+        s.layout = TerrainSpec::Layout::Mound;
+      } else {
+        throw InputError(w + ".layout: expected scatter or mound, got '" + layout + "'");
+      }
+    }
+    if (node["peak_size"]) {
+      const auto& n = node["peak_size"];
+      if (!n.IsSequence() || n.size() != 2) throw InputError(w + ".peak_size: expected [x, y]");
+      for (int i = 0; i < 2; ++i) s.peak_size[i] = positive(n[i], w + ".peak_size");
+    }
+    if (s.layout == TerrainSpec::Layout::Mound && s.stacking > 0) {
+      throw InputError(w + ": stacking applies to layout scatter only");
     }
     if (node["angle"]) {
       s.angle = node["angle"].as<double>();
@@ -142,6 +234,10 @@ std::vector<TerrainBox> generateTerrain(const TerrainSpec& spec) {
       break;
     case TerrainSpec::Type::Rough: {
       std::mt19937 rng(spec.seed);
+      if (spec.layout == TerrainSpec::Layout::Mound) {
+        addMound(spec, rng, boxes);
+        break;
+      }
       auto uniform = [&](const double r[2]) { return std::uniform_real_distribution<double>(r[0], r[1])(rng); };
       const double yaw_range[2] = {0.0, M_PI};
       // Attempts: most random placements bridge two levels and are rejected.
@@ -166,31 +262,11 @@ std::vector<TerrainBox> generateTerrain(const TerrainSpec& spec) {
           cx = on.pos.x() + std::cos(on.yaw) * u - std::sin(on.yaw) * v;
           cy = on.pos.y() + std::sin(on.yaw) * u + std::cos(on.yaw) * v;
         }
-        // A mat lies flat: on bare ground, or fully on mats of one level (5 x 5 samples of
-        // its footprint all at the same height). A mat that would bridge two levels is not
-        // placed, so every edge of the pile is one mat thick, as in a pile of real mats.
-        // Shrink the mat (to 0.8 of its size, at most 5 times, not below 0.15 m) until its
-        // footprint lies on one level, as smaller mats end up on top of a real pile.
-        const double c = std::cos(yaw), s = std::sin(yaw);
-        double base = -1;
-        bool flat = false;
-        for (int shrink = 0; shrink <= 5 && !flat && std::min(sx, sy) >= 0.15; ++shrink) {
-          if (shrink > 0) {
-            sx *= 0.8;
-            sy *= 0.8;
-          }
-          base = -1;
-          flat = true;
-          for (int a = 0; a < 5 && flat; ++a) {
-            for (int b = 0; b < 5 && flat; ++b) {
-              const double u = (a / 4.0 - 0.5) * sx, v = (b / 4.0 - 0.5) * sy;
-              const double h = terrainHeight(boxes, cx + c * u - s * v, cy + s * u + c * v);
-              if (base < 0) base = h;
-              flat = std::abs(h - base) < 1e-9;
-            }
-          }
-        }
-        if (!flat) continue;
+        // A mat lies flat: on bare ground, or fully on mats of one level. A mat that would
+        // bridge two levels is not placed, so every edge of the pile is one mat thick, as in a
+        // pile of real mats.
+        double base = 0;
+        if (!settle(boxes, cx, cy, yaw, sx, sy, {}, base)) continue;
         const double top = base + thick;
         if (top > spec.max_height + 1e-12) continue;
         boxes.push_back({Eigen::Vector3d(cx, cy, top / 2), Eigen::Vector3d(sx / 2, sy / 2, top / 2), yaw, 0});

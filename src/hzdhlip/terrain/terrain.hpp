@@ -14,6 +14,12 @@
 //   (0.55-0.9 of its size, turned by up to 0.4 rad, where it fits on its top face): the pile
 //   gets taller (1-2 cm mats: highest point about 4 cm without, 6-9 cm with stacking 0.5).
 //   The same seed gives the same pile.
+//   layout `mound`: the mats are laid in layers that build one hill up to `max_height` instead
+//   of being scattered: layer k has one thickness drawn from `mat_thickness`, and its mats are
+//   centred in a footprint around the region's centre that shrinks linearly from the whole
+//   region (k = 0) to `peak_size` (the last layer that fits under `max_height`); a mat is
+//   placed only where its footprint lies on the top of layer k - 1 (the ground for k = 0).
+//   Every edge is one layer thick and the path over the middle climbs to max_height.
 // slope: a plane rising at `angle` [rad] (negative: descending) from x = `start`.
 // steps: `count` steps up of `height` and `depth` from x = `start`, then a landing.
 #pragma once
@@ -41,6 +47,9 @@ struct TerrainSpec {
   double region_x[2] = {1.0, 5.0};             // [m] (flat ground first: the robot starts at x = 0)
   double region_y[2] = {-0.8, 0.8};            // [m]
   double stacking = 0.0;                       // probability that a mat is dropped onto a placed mat
+  enum class Layout { Scatter, Mound };
+  Layout layout = Layout::Scatter;             // scatter: mats anywhere; mound: layers of a hill
+  double peak_size[2] = {0.8, 0.8};            // mound: footprint of the top layer (x, y) [m]
   // slope
   double angle = 0.0;                          // [rad]
   // slope and steps
