@@ -23,6 +23,7 @@ command:
   - [2.0, 0.2, 0.0, 0.0]
 terrain: {type: rough, max_height: 0.11, mat_thickness: [0.01, 0.02]}
 estimator: kalman
+mismatch: {}     # none (a sweep sets keys here, e.g. data/sweeps/rough_terrain_yaw_friction.yaml)
 controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,
              swing_leg_measured_axes: [1, 1, 0], height_transition_com_phase: 1.0,
              height_transition_swing_phase: 0.8}

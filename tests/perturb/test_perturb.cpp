@@ -21,6 +21,16 @@ TEST(Perturb, MassFrictionAndTorqueScaling) {
   const int foot = mj_name2id(m.get(), mjOBJ_GEOM, robot.foot(Side::Left).geom.c_str());
   EXPECT_DOUBLE_EQ(m->geom_friction[3 * foot], 0.4);
   EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[1], 33.5 * 0.5);
+  // Torsional friction (the second coefficient) of both feet; the sliding one is left alone.
+  auto m2 = loadMujocoModel(robot.model);
+  const double sliding0 = m2->geom_friction[3 * foot], torsional0 = m2->geom_friction[3 * foot + 1];
+  EXPECT_NE(torsional0, 0.03);
+  applyMismatch(m2.get(), robot, parseMismatch(YAML::Load("{foot_torsional_friction: 0.03}"), "s"));
+  for (Side side : {Side::Left, Side::Right}) {
+    const int g = mj_name2id(m2.get(), mjOBJ_GEOM, robot.foot(side).geom.c_str());
+    EXPECT_DOUBLE_EQ(m2->geom_friction[3 * g + 1], 0.03);
+    EXPECT_DOUBLE_EQ(m2->geom_friction[3 * g], sliding0);
+  }
 }
 
 TEST(Perturb, ErrorsNameTheKey) {
@@ -31,6 +41,7 @@ TEST(Perturb, ErrorsNameTheKey) {
   expectError("{mass_scale: abc}", "mismatch.mass_scale");
   expectError("{gravity: 3}", "unknown key 'gravity'");
   expectError("{actuator_delay: 2}", "mismatch.actuator_delay");
+  expectError("{foot_torsional_friction: 0.5}", "mismatch.foot_torsional_friction");
   const RobotConfig robot = loadRobotConfig(defaultRobotConfigPath());
   auto m = loadMujocoModel(robot.model);
   EXPECT_THROW(applyMismatch(m.get(), robot, parseMismatch(YAML::Load("{link_mass_scale: {nope: 2}}"), "s")), InputError);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "hzdhlip/util/error.hpp"
 
@@ -25,7 +26,8 @@ ModelMismatch parseMismatch(const YAML::Node& node, const std::string& where) {
     return v;
   };
   if (!node.IsMap()) throw InputError(w + ": expected a mapping");
-  const std::set<std::string> keys{"mass_scale", "link_mass_scale", "foot_friction", "torque_scale", "actuator_delay"};
+  const std::set<std::string> keys{"mass_scale",   "link_mass_scale", "foot_friction", "foot_torsional_friction",
+                                   "torque_scale", "actuator_delay"};
   for (const auto& kv : node) {
     const auto key = kv.first.as<std::string>();
     if (!keys.count(key)) throw InputError(w + ": unknown key '" + key + "'");
@@ -39,6 +41,9 @@ ModelMismatch parseMismatch(const YAML::Node& node, const std::string& where) {
     }
   }
   if (node["foot_friction"]) mm.foot_friction = number(node["foot_friction"], "foot_friction", 0.0, 5.0);
+  if (node["foot_torsional_friction"]) {
+    mm.foot_torsional_friction = number(node["foot_torsional_friction"], "foot_torsional_friction", 0.0, 0.1);
+  }
   if (node["torque_scale"]) mm.torque_scale = number(node["torque_scale"], "torque_scale", 0.05, 2.0);
   if (node["actuator_delay"]) mm.actuator_delay = number(node["actuator_delay"], "actuator_delay", 0.0, 0.5);
   return mm;
@@ -61,11 +66,15 @@ void applyMismatch(mjModel* m, const RobotConfig& robot, const ModelMismatch& mm
     m->body_mass[b] *= s;
     for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= s;
   }
-  if (mm.foot_friction >= 0) {
+  // geom_friction holds (sliding, torsional, rolling) per geom; the robot file's foot geoms
+  // have contact priority, so their values are the contact's.
+  for (const auto& [key, value, index] : {std::tuple{"foot_friction", mm.foot_friction, 0},
+                                          std::tuple{"foot_torsional_friction", mm.foot_torsional_friction, 1}}) {
+    if (value < 0) continue;
     for (Side side : {Side::Left, Side::Right}) {
       const int g = mj_name2id(m, mjOBJ_GEOM, robot.foot(side).geom.c_str());
-      if (g < 0) throw InputError("mismatch.foot_friction: the model has no geom '" + robot.foot(side).geom + "'");
-      m->geom_friction[3 * g] = mm.foot_friction;
+      if (g < 0) throw InputError(std::string("mismatch.") + key + ": the model has no geom '" + robot.foot(side).geom + "'");
+      m->geom_friction[3 * g + index] = value;
     }
   }
   if (mm.torque_scale != 1.0) {

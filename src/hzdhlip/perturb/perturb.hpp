@@ -7,6 +7,7 @@
 //     mass_scale: 1.2              # every link's mass and inertia
 //     link_mass_scale: {torso: 0.8}  # per body (multiplies mass_scale)
 //     foot_friction: 0.5           # sliding friction of the foot contact geoms
+//     foot_torsional_friction: 0.03  # their torsional friction: yaw torque limit / normal force [m]
 //     torque_scale: 0.8            # actuator torque bounds (fraction of nominal)
 //     actuator_delay: 0.004        # transport delay of the torque commands [s]
 #pragma once
@@ -27,11 +28,13 @@ struct ModelMismatch {
   double mass_scale = 1.0;
   std::map<std::string, double> link_mass_scale;
   double foot_friction = -1.0;   // < 0: unchanged
+  double foot_torsional_friction = -1.0;  // [m]; < 0: unchanged
   double torque_scale = 1.0;
   double actuator_delay = 0.0;   // [s]
 
   bool any() const {
-    return mass_scale != 1.0 || !link_mass_scale.empty() || foot_friction >= 0 || torque_scale != 1.0 ||
+    return mass_scale != 1.0 || !link_mass_scale.empty() || foot_friction >= 0 || foot_torsional_friction >= 0 ||
+           torque_scale != 1.0 ||
            actuator_delay > 0;
   }
 };
