@@ -34,8 +34,7 @@ struct ModelMismatch {
 
   bool any() const {
     return mass_scale != 1.0 || !link_mass_scale.empty() || foot_friction >= 0 || foot_torsional_friction >= 0 ||
-           torque_scale != 1.0 ||
-           actuator_delay > 0;
+           torque_scale != 1.0 || actuator_delay > 0;
   }
 };
 

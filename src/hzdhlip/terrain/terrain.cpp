@@ -35,7 +35,8 @@ double positive(const YAML::Node& n, const std::string& key, bool allow_zero = f
 
 // Whether a mat of size sx x sy at (cx, cy, yaw) lies flat on the boxes: 5 x 5 samples of its
 // footprint all at one height (returned in `base`), or, when `levels` is not empty, each at one
-// of those heights (a layer's mats may overlap each other on the layer below). The mat is
+// of those heights (a mound layer's mats may overlap each other on the layer below; `base` is
+// then not set). The mat is
 // shrunk (to 0.8 of its size, at most 5 times, not below 0.15 m) until it fits, as smaller
 // mats end up on top of a real pile.
 bool settle(const std::vector<TerrainBox>& boxes, double cx, double cy, double yaw, double& sx, double& sy,

@@ -15,11 +15,12 @@
 //   gets taller (1-2 cm mats: highest point about 4 cm without, 6-9 cm with stacking 0.5).
 //   The same seed gives the same pile.
 //   layout `mound`: the mats are laid in layers that build one hill up to `max_height` instead
-//   of being scattered: layer k has one thickness drawn from `mat_thickness`, and its mats are
-//   centred in a footprint around the region's centre that shrinks linearly from the whole
+//   of being scattered: layer k has one thickness drawn from `mat_thickness`, and its mats lie
+//   wholly inside a footprint around the region's centre that shrinks linearly from the whole
 //   region (k = 0) to `peak_size` (the last layer that fits under `max_height`); a mat is
 //   placed only where its footprint lies on the top of layer k - 1 (the ground for k = 0).
-//   Every edge is one layer thick and the path over the middle climbs to max_height.
+//   Each edge is one layer thick (edges of two layers may coincide), and the path over the
+//   middle climbs to max_height (1-2 cm mats, mats 300: 0.10-0.11 m).
 // slope: a plane rising at `angle` [rad] (negative: descending) from x = `start`.
 // steps: `count` steps up of `height` and `depth` from x = `start`, then a landing.
 #pragma once
