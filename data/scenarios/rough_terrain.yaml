@@ -8,7 +8,8 @@
 # 2-4 cm mats the landing shin catches mat edges and the pile is NOT crossed
 # (data/sweeps/rough_terrain_thick_mats.yaml; docs/controller.md "Terrain"). A taller pile of
 # the same mats (terrain.stacking 0.5, data/sweeps/rough_terrain_stacked.yaml) is crossed on
-# 8 of 20 seeds only.
+# 8 of 20 seeds only, and a hill of them whose top is at 0.10-0.11 m (terrain.layout mound,
+# data/sweeps/rough_terrain_mound.yaml) on 2 of 20.
 #
 # For unknown terrain the controller lifts the swing foot 3 cm higher mid-step, keeps
 # lowering it (0.5 m/s) after the nominal end of the step until it lands (a step down),
@@ -16,7 +17,9 @@
 # step (touchdown hold), lets the swing foot's height follow the torso's tilt as the
 # whole-body IK has it (swing_leg_measured_axes z = 0), and carries the COM and swing-height
 # references over a change of stance level, blending the jump out over the step
-# (height_transition_*; without it 6 of 20 seeds were crossed, with it 19 of 20).
+# (height_transition_*; on the seeds 100-119 it was tuned on: 6 of 20 crossed without it, 19
+# with it). On 360 seeds not tuned on it crosses 83 %; most failures are stance-foot yaw slip
+# (data/sweeps/rough_terrain_yaw_friction.yaml; docs/controller.md "Terrain").
 duration: 20.0
 command:
   - [0.0, 0.0, 0.0, 0.0]
