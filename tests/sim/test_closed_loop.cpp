@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -61,6 +62,34 @@ ImpactErrors impactErrors(const std::filesystem::path& csv, double t_min) {
   return e;
 }
 
+// The columns of a CSV log by name; `stance` reads as 0 (left) or 1 (right).
+std::map<std::string, std::vector<double>> readColumns(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    while (std::getline(ss, name, ',')) names.push_back(name);
+  }
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string f;
+    for (size_t i = 0; std::getline(ss, f, ',') && i < names.size(); ++i) {
+      char* end = nullptr;
+      const double v = std::strtod(f.c_str(), &end);
+      if (f == "left" || f == "right") {
+        cols[names[i]].push_back(f == "left" ? 0.0 : 1.0);
+      } else {
+        cols[names[i]].push_back(end != f.c_str() && *end == '\0' ? v : std::nan(""));
+      }
+    }
+  }
+  return cols;
+}
+
 TEST(SimClosedLoop, WalksInPlace) {
   const auto csv = std::filesystem::temp_directory_path() / "hzdhlip_walk_in_place_test.csv";
   SimOptions opt;
@@ -75,10 +104,55 @@ TEST(SimClosedLoop, WalksInPlace) {
   // (0.02 m, 0.1 m/s; measured 0.015 m, 0.033 m/s). Before step-time adaptation the orbit
   // settled 0.02 m / 0.07 m/s narrower than nominal.
   const ImpactErrors e = impactErrors(csv, 3.0);
+  const auto c = readColumns(csv);
   std::filesystem::remove(csv);
   EXPECT_GE(e.impacts, 25);
   EXPECT_LT(e.p, 0.02);
   EXPECT_LT(e.v, 0.1);
+
+  // The yaw diagnostics of the log. The true yaw rate is the torso yaw's derivative (no
+  // estimator here, so torso_yaw is true), and the angular momentum about the COM changes by
+  // the feet's yaw moments about it (no push, gravity has none): over every 50 ms window
+  // from t = 1 s on, |ΔL_z − ∫ (yaw_moment_left + yaw_moment_right) dt| stays below
+  // 0.004 N m s while L_z itself swings by about ±0.02. (Measured: yaw-rate error 0.05 of
+  // a 0.71 rad/s peak, from the finite differences.)
+  const auto& t = c.at("t");
+  const auto& yaw = c.at("torso_yaw");
+  const auto& wz = c.at("yaw_rate");
+  const auto& lz = c.at("ang_mom_z");
+  const auto& ml = c.at("yaw_moment_left");
+  const auto& mr = c.at("yaw_moment_right");
+  ASSERT_GT(t.size(), 1000u);
+  const double dt = t[1] - t[0];
+  double rate_err = 0, rate_max = 0, balance_err = 0, lz_max = 0;
+  const size_t w = static_cast<size_t>(std::lround(0.05 / dt));
+  for (size_t i = static_cast<size_t>(1.0 / dt); i + w < t.size(); ++i) {
+    // World ω_z = ψ̇ − sin θ φ̇ (roll φ, pitch θ).
+    const double droll = (c.at("torso_roll")[i + 1] - c.at("torso_roll")[i - 1]) / (2 * dt);
+    const double dyaw = (yaw[i + 1] - yaw[i - 1]) / (2 * dt);
+    rate_err = std::max(rate_err, std::abs(dyaw - std::sin(c.at("torso_pitch")[i]) * droll - wz[i]));
+    rate_max = std::max(rate_max, std::abs(wz[i]));
+    lz_max = std::max(lz_max, std::abs(lz[i]));
+    if (i % w == 0) {
+      double impulse = 0;
+      for (size_t k = i; k < i + w; ++k) impulse += (ml[k] + mr[k]) * dt;
+      balance_err = std::max(balance_err, std::abs(lz[i + w] - lz[i] - impulse));
+    }
+  }
+  EXPECT_GT(rate_max, 0.05);  // the torso does yaw while walking in place
+  EXPECT_LT(rate_err, 0.15 * rate_max);
+  EXPECT_GT(lz_max, 0.005);
+  EXPECT_LT(balance_err, 0.004);
+  // Contact flags: mid-stance (τ in [0.2, 0.6]; the old stance foot lifts by τ ≈ 0.15) the stance foot is down and the swing foot up.
+  int mid = 0, agree = 0;
+  for (size_t i = static_cast<size_t>(1.0 / dt); i < t.size(); ++i) {
+    if (c.at("tau")[i] < 0.2 || c.at("tau")[i] > 0.6) continue;
+    const bool left = c.at("stance")[i] == 0;
+    ++mid;
+    if (c.at("contact_left")[i] == (left ? 1 : 0) && c.at("contact_right")[i] == (left ? 0 : 1)) ++agree;
+  }
+  EXPECT_GT(mid, 1000);
+  EXPECT_GT(agree, 0.99 * mid);
 }
 
 TEST(SimClosedLoop, WalksForwardAt0p5) {

@@ -201,7 +201,9 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     log += "t,cmd_vx,cmd_vy,cmd_yaw_rate,stance,steps,tau,stance_foot_x,stance_foot_y,stance_foot_z,heading,"
            "com_x,com_y,com_vx,com_vy,pre_p_x,pre_p_y,pre_v_x,pre_v_y,nom_p_x,nom_p_y,nom_v_x,nom_v_y,"
            "step_nom_x,step_nom_y,step_raw_x,step_raw_y,step_x,step_y,gait_vx,swing_ref_x,swing_ref_y,"
-           "swing_ref_z,swing_x,swing_y,swing_z,torso_z,torso_roll,torso_pitch,torso_yaw,fx,fy,fz,ik_residual";
+           "swing_ref_z,swing_x,swing_y,swing_z,torso_z,torso_roll,torso_pitch,torso_yaw,fx,fy,fz,ik_residual,"
+           "yaw_rate,ang_mom_x,ang_mom_y,ang_mom_z,contact_left,contact_right,yaw_moment_left,yaw_moment_right,"
+           "torsion_left,torsion_right";
     for (int a = 0; a < m->nu; ++a) log += std::string(",tau_") + mj_id2name(m, mjOBJ_ACTUATOR, a);
     log += "\n";
   }
@@ -284,6 +286,37 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
                      st.step_raw.x(), st.step_raw.y(), st.step.x(), st.step.y(), st.gait_vx,
                      st.swing_target.x(), st.swing_target.y(), st.swing_target.z(), st.swing_foot.x(),
                      st.swing_foot.y(), st.swing_foot.z(), d->xpos[3 * torso + 2], state.q[base_q + 3], state.q[base_q + 4], state.q[base_q + 5], fsum.x(), fsum.y(), fsum.z(), st.ik_residual);
+      // The true torso yaw rate and the robot's angular momentum about its COM (world frame).
+      dyn::fromMujoco(model, d->qpos, d->qvel, q_true, qd_true);
+      dyn::forwardKinematics(model, truth_data, q_true);
+      dyn::forwardVelocity(model, truth_data, qd_true);
+      const Eigen::Vector3d am = dyn::angularMomentum(model, truth_data, dyn::comPosition(model, truth_data));
+      // Each foot's contact forces: their moment about the vertical through the COM (what
+      // changes ang_mom_z) and the torsional friction alone [N m].
+      const Eigen::Vector3d c = dyn::comPosition(model, truth_data);
+      double yaw_moment[2] = {0, 0}, torsion[2] = {0, 0};
+      for (int i = 0; i < d->ncon; ++i) {
+        const mjContact& con = d->contact[i];
+        for (int f = 0; f < 2; ++f) {
+          if (con.geom1 != foot_geom[f] && con.geom2 != foot_geom[f]) continue;
+          mjtNum cf[6];
+          mj_contactForce(m, d, i, cf);
+          // The contact frame's rows are the normal and the tangents; the force is on geom2.
+          const double sign = con.geom2 == foot_geom[f] ? 1.0 : -1.0;
+          Eigen::Vector3d F = Eigen::Vector3d::Zero(), Tq = Eigen::Vector3d::Zero();
+          for (int k = 0; k < 3; ++k) {
+            const Eigen::Vector3d axis(con.frame[3 * k], con.frame[3 * k + 1], con.frame[3 * k + 2]);
+            F += sign * cf[k] * axis;
+            if (con.dim > 3) Tq += sign * cf[3 + k] * axis;
+          }
+          const Eigen::Vector3d r = Eigen::Vector3d(con.pos[0], con.pos[1], con.pos[2]) - c;
+          yaw_moment[f] += r.cross(F).z() + Tq.z();
+          torsion[f] += Tq.z();
+        }
+      }
+      fmt::format_to(std::back_inserter(log), ",{:.5f},{:.5f},{:.5f},{:.5f},{:d},{:d},{:.4f},{:.4f},{:.4f},{:.4f}", wz,
+                     am.x(), am.y(), am.z(), static_cast<int>(state.contact[0]), static_cast<int>(state.contact[1]),
+                     yaw_moment[0], yaw_moment[1], torsion[0], torsion[1]);
       for (int a = 0; a < m->nu; ++a) fmt::format_to(std::back_inserter(log), ",{:.2f}", torque[a]);
       log += '\n';
     }
