@@ -362,6 +362,45 @@ TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
   EXPECT_EQ(off.status().heading, 0.0);
 }
 
+// Course hold: with the heading following the torso (10 /s) and turned back to the course
+// (2 /s), a torso held yawed by 0.3 rad puts the heading at the balance of the two rates,
+// 0.3 * 10 / 12 = 0.25 rad (the 1 ms discretisation moves it by 4e-4); once the torso is
+// back on the course, so is the heading. A commanded turn moves the course with it.
+TEST(ControlController, CourseHoldTurnsTheHeadingBackToTheCommandedCourse) {
+  const auto& a = adam();
+  ControllerConfig cfg = defaultControllerConfig();
+  cfg.heading_follow = 10.0;
+  cfg.course_hold = 2.0;
+  Controller c(a.model, a.robot, a.lib, cfg);
+  RobotState s = standingState();
+  c.reset(s);
+  int base = -1;
+  for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
+  ASSERT_GE(base, 0);
+  Eigen::VectorXd tau(a.model.nu);
+  auto run = [&](int k0, int k1, const Command& cmd) {
+    for (int k = k0; k <= k1; ++k) {
+      s.t = 0.001 * k;
+      c.update(s, cmd, tau);
+    }
+  };
+  s.q[base + 5] = 0.3;
+  run(1, 1000, {});
+  EXPECT_NEAR(c.status().heading, 0.25, 1e-3);  // time constant 1/12 s: converged
+  s.q[base + 5] = 0.0;
+  run(1001, 2000, {});
+  EXPECT_NEAR(c.status().heading, 0.0, 1e-3);
+  // A turn at 0.2 rad/s for 1 s with the torso following it exactly: the course and the
+  // heading both end at 0.2 rad.
+  Command turn;
+  turn.yaw_rate = 0.2;
+  for (int k = 2001; k <= 3000; ++k) {
+    s.q[base + 5] = 0.2 * 0.001 * (k - 2000);
+    run(k, k, turn);
+  }
+  EXPECT_NEAR(c.status().heading, 0.2, 2e-3);
+}
+
 // swing_leg_ik: measured_base. With the torso rolled by 0.1 rad (a push, say), the swing
 // leg's joint targets put the foot on its world target from the measured base and stance
 // leg, and give it the planned rate relative to the stance foot; the whole-body IK's
@@ -536,6 +575,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
   expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");
   expectErrorNaming("heading_follow: -1\n", "heading_follow");
+  expectErrorNaming("course_hold: -1\n", "course_hold");
   expectErrorNaming("height_transition_com_phase: -0.1\n", "height_transition_com_phase");
   expectErrorNaming("height_transition_swing_phase: 2\n", "height_transition_swing_phase");
   expectErrorNaming("height_transition_max: -1\n", "height_transition_max");

@@ -119,6 +119,7 @@ struct Controller::Impl {
   double com_z_ref = 0;          // last COM height reference (world) [m]
   bool have_com_z_ref = false;
   double heading_td = 0;         // heading at touchdown
+  double course = 0;             // the integral of the commanded yaw rate (course_hold)
   bool use_momentum = false;  // cfg.hlip_velocity == "angular_momentum"
   bool retime_gain = false;   // deadbeat gain recomputed for the adapted step time
   Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offsets (x; y in left-stance sign, mirrored)
@@ -500,6 +501,7 @@ void Controller::reset(const RobotState& s) {
   I.st.t_step_start = s.t;
   I.st.heading = s.q[I.base + 5];
   I.heading_td = I.st.heading;
+  I.course = I.st.heading;
   const Eigen::Vector3d& pst = stance == Side::Left ? pl : pr;
   const Eigen::Vector3d& psw = stance == Side::Left ? pr : pl;
   I.swing_start = rot2(I.st.heading).transpose() * (psw - pst).head<2>();
@@ -529,9 +531,13 @@ void Controller::update(const RobotState& s, const Command& cmd_in, Eigen::Ref<E
   // Heading frame: integrates the commanded yaw rate.
   Command cmd = cmd_in;
   cmd.vy = std::clamp(cmd.vy, -I.cfg.vy_max, I.cfg.vy_max);
-  cmd.yaw_rate = std::clamp(cmd.yaw_rate, -I.cfg.yaw_rate_max, I.cfg.yaw_rate_max);
   const double dt = std::max(0.0, s.t - I.t_prev);
   I.t_prev = s.t;
+  // Course hold: the commanded yaw rate integrates to a course, and a heading that has
+  // drifted from it (heading follow) is turned back at course_hold times the difference.
+  I.course += std::clamp(cmd.yaw_rate, -I.cfg.yaw_rate_max, I.cfg.yaw_rate_max) * dt;
+  if (I.cfg.course_hold > 0) cmd.yaw_rate += I.cfg.course_hold * wrapAngle(I.course - st.heading);
+  cmd.yaw_rate = std::clamp(cmd.yaw_rate, -I.cfg.yaw_rate_max, I.cfg.yaw_rate_max);
   st.heading += cmd.yaw_rate * dt;
   // Heading follow: the heading frame drifts towards the measured torso yaw, so a yaw
   // disturbance the point feet cannot undo becomes a new walking direction.

@@ -77,6 +77,7 @@ void ControllerConfig::validate() const {
   require(swing_z_clearance >= 0, "swing_z_clearance", "a number >= 0", swing_z_clearance);
   require(heading_follow >= 0, "heading_follow", "a number >= 0", heading_follow);
   require(heading_follow_deadband >= 0, "heading_follow_deadband", "a number >= 0", heading_follow_deadband);
+  require(course_hold >= 0, "course_hold", "a number >= 0", course_hold);
   require(swing_z_hold_gain >= 0, "swing_z_hold_gain", "a number >= 0", swing_z_hold_gain);
   require(swing_z_hold_deadband >= 0, "swing_z_hold_deadband", "a number >= 0", swing_z_hold_deadband);
   require(swing_z_hold_start >= 0 && swing_z_hold_start < 1, "swing_z_hold_start", "a number in [0, 1)",
@@ -219,6 +220,7 @@ ControllerConfig applyControllerConfig(const YAML::Node& root, const ControllerC
       else if (k == "height_transition_max") c.height_transition_max = dbl(v, k);
       else if (k == "heading_follow") c.heading_follow = dbl(v, k);
       else if (k == "heading_follow_deadband") c.heading_follow_deadband = dbl(v, k);
+      else if (k == "course_hold") c.course_hold = dbl(v, k);
       else if (k == "swing_z_hold_gain") c.swing_z_hold_gain = dbl(v, k);
       else if (k == "swing_z_hold_deadband") c.swing_z_hold_deadband = dbl(v, k);
       else if (k == "swing_z_hold_start") c.swing_z_hold_start = dbl(v, k);

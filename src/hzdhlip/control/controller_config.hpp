@@ -121,6 +121,8 @@ struct ControllerConfig {
   // --- Command ---------------------------------------------------------------------------
   double heading_follow = 0.0;        // rate at which the heading frame follows the torso yaw [1/s]; 0: off
   double heading_follow_deadband = 0.0;  // only the torso yaw error beyond this is followed [rad]
+  double course_hold = 0.0;           // a heading that drifted off the course (the integral of the
+                                      //   commanded yaw rate) turns back at this rate [1/s]; 0: off
   double yaw_rate_max = 1.0;          // |commanded yaw rate| bound [rad/s]
   double vy_max = 0.4;                // |commanded v_y| bound [m/s]
 
