@@ -8,8 +8,8 @@
 # 2-4 cm mats the landing shin catches mat edges and the pile is NOT crossed
 # (data/sweeps/rough_terrain_thick_mats.yaml; docs/controller.md "Terrain"). A taller pile of
 # the same mats (terrain.stacking 0.5, data/sweeps/rough_terrain_stacked.yaml) is crossed on
-# 8 of 20 seeds only, and a hill of them whose top is at 0.10-0.11 m (terrain.layout mound,
-# data/sweeps/rough_terrain_mound.yaml) on 2 of 20.
+# 10 of 20 seeds only, and a hill of them whose top is at 0.10-0.11 m (terrain.layout mound,
+# data/sweeps/rough_terrain_mound.yaml) on 5 of 20.
 #
 # For unknown terrain the controller lifts the swing foot 3 cm higher mid-step, keeps
 # lowering it (0.5 m/s) after the nominal end of the step until it lands (a step down),
@@ -17,9 +17,12 @@
 # step (touchdown hold), lets the swing foot's height follow the torso's tilt as the
 # whole-body IK has it (swing_leg_measured_axes z = 0), and carries the COM and swing-height
 # references over a change of stance level, blending the jump out over the step
-# (height_transition_*; on the seeds 100-119 it was tuned on: 6 of 20 crossed without it, 19
-# with it). On 360 seeds not tuned on it crosses 83 %; most failures are stance-foot yaw slip
-# (data/sweeps/rough_terrain_yaw_friction.yaml; docs/controller.md "Terrain").
+# (height_transition_*; on the seeds 100-119 and 200-219 it was tuned on: 28 of 40 crossed
+# without it, 39 with it). The point feet cannot stop the torso's yaw drift on this pile, so
+# the heading frame follows the torso (heading_follow, 5 /s) and is turned back to the
+# commanded course (course_hold, 2 /s): on 520 seeds not tuned on it crosses 91 %. Without
+# those two keys it crossed 163 of the fresh seeds 800-999, against 182 with them
+# (docs/controller.md "Terrain").
 duration: 20.0
 command:
   - [0.0, 0.0, 0.0, 0.0]
@@ -29,5 +32,5 @@ estimator: kalman
 mismatch: {}     # none (a sweep sets keys here, e.g. data/sweeps/rough_terrain_yaw_friction.yaml)
 controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,
              swing_leg_measured_axes: [1, 1, 0], height_transition_com_phase: 1.0,
-             height_transition_swing_phase: 0.8}
+             height_transition_swing_phase: 0.8, heading_follow: 5, course_hold: 2}
 seed: 0

@@ -1,6 +1,6 @@
 # Rough terrain, a taller pile: the bundled scenario (1-2 cm mats, Kalman estimator) with half
 # of the mats dropped onto mats already placed (terrain.stacking 0.5), so that the path climbs
-# to 5-8 cm instead of 2-5 cm. NOT crossed on 90 % yet (docs/controller.md "Terrain").
+# to 5-8 cm instead of 2-5 cm. Crossed on 10 of these 20 seeds; NOT on 90 % yet (docs/controller.md "Terrain").
 #   hzdhlip eval data/sweeps/rough_terrain_stacked.yaml --jobs 2
 scenario: ../scenarios/rough_terrain.yaml
 repeats: 1

@@ -88,17 +88,17 @@ TEST(SimRobustness, BundledLateralPushWithTheKalmanEstimatorWithinFourSteps) {
 
 // The bundled rough-terrain scenario (0.11 m pile of 1-2 cm mats, Kalman estimator) on one
 // of the seeds it was tuned on: crossed, standing on the mats (footholds above 2 cm); with
-// the height transition switched off the same pile is not crossed (the sweep: 6 of 20
-// against 19 of 20, docs/controller.md "Terrain").
+// the height transition switched off the same pile is not crossed (seeds 100-119 and
+// 200-219: 28 of 40 without against 39 of 40 with, docs/controller.md "Terrain").
 TEST(SimRobustness, BundledRoughTerrainCrossedWithTheHeightTransition) {
   auto scenario = [](bool transition) {
     YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "rough_terrain.yaml").string());
-    y["seed"] = 108;
+    y["seed"] = 104;
     if (!transition) {
       y["controller"]["height_transition_com_phase"] = 0.0;
       y["controller"]["height_transition_swing_phase"] = 0.0;
     }
-    return parseScenario(YAML::Dump(y), transition ? "rough_108" : "rough_108_no_transition");
+    return parseScenario(YAML::Dump(y), transition ? "rough_104" : "rough_104_no_transition");
   };
   const SimResult with = simulate(setup(), scenario(true));
   EXPECT_FALSE(with.fell) << with.fall_reason;
