@@ -162,14 +162,19 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     readTrueState();
     if (estimation) estimation->step(m, d, state.q, state.qd, sc.metrics_start);
   };
-  // Metrics use the true COM velocity in the heading frame (not the estimate).
+  // The true state's kinematics, once per tick where needed: for the metrics under the
+  // estimator and for the log's true columns.
   dyn::Data<double> truth_data(model);
   Eigen::VectorXd q_true(model.n), qd_true(model.n);
-  auto trueComVelocity = [&]() -> Eigen::Vector2d {
-    if (!estimation) return Eigen::Vector2d(ctl.status().com_vel.x(), ctl.status().com_vel.y());
+  const bool need_truth = estimation || !opt.log.empty();
+  auto updateTruth = [&]() {
     dyn::fromMujoco(model, d->qpos, d->qvel, q_true, qd_true);
     dyn::forwardKinematics(model, truth_data, q_true);
     dyn::forwardVelocity(model, truth_data, qd_true);
+  };
+  // Metrics use the true COM velocity in the heading frame (not the estimate).
+  auto trueComVelocity = [&]() -> Eigen::Vector2d {
+    if (!estimation) return Eigen::Vector2d(ctl.status().com_vel.x(), ctl.status().com_vel.y());
     const Eigen::Vector3d v = dyn::comVelocity(model, truth_data);
     const double c = std::cos(ctl.status().heading), s = std::sin(ctl.status().heading);
     return Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
@@ -243,6 +248,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
     const double* R = d->xmat + 9 * torso;
     const double* w = d->qvel + base_dadr + 3;
     const double wz = R[6] * w[0] + R[7] * w[1] + R[8] * w[2];
+    if (need_truth) updateTruth();
     const Eigen::Vector2d vcom = trueComVelocity();
     avx.push(vcom.x());
     avy.push(vcom.y());
@@ -287,13 +293,10 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
                      st.swing_target.x(), st.swing_target.y(), st.swing_target.z(), st.swing_foot.x(),
                      st.swing_foot.y(), st.swing_foot.z(), d->xpos[3 * torso + 2], state.q[base_q + 3], state.q[base_q + 4], state.q[base_q + 5], fsum.x(), fsum.y(), fsum.z(), st.ik_residual);
       // The true torso yaw rate and the robot's angular momentum about its COM (world frame).
-      dyn::fromMujoco(model, d->qpos, d->qvel, q_true, qd_true);
-      dyn::forwardKinematics(model, truth_data, q_true);
-      dyn::forwardVelocity(model, truth_data, qd_true);
-      const Eigen::Vector3d am = dyn::angularMomentum(model, truth_data, dyn::comPosition(model, truth_data));
+      const Eigen::Vector3d c = dyn::comPosition(model, truth_data);
+      const Eigen::Vector3d am = dyn::angularMomentum(model, truth_data, c);
       // Each foot's contact forces: their moment about the vertical through the COM (what
       // changes ang_mom_z) and the torsional friction alone [N m].
-      const Eigen::Vector3d c = dyn::comPosition(model, truth_data);
       double yaw_moment[2] = {0, 0}, torsion[2] = {0, 0};
       for (int i = 0; i < d->ncon; ++i) {
         const mjContact& con = d->contact[i];
