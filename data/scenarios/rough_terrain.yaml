@@ -20,7 +20,7 @@
 # (height_transition_*; on the seeds 100-119 and 200-219 it was tuned on: 28 of 40 crossed
 # without it, 39 with it). The point feet cannot stop the torso's yaw drift on this pile, so
 # the heading frame follows the torso (heading_follow, 5 /s) and is turned back to the
-# commanded course (course_hold, 2 /s): on 520 seeds not tuned on it crosses 91 %. Without
+# commanded course (course_hold, 2 /s): on 720 seeds not tuned on it crosses 92 %. Without
 # those two keys it crossed 163 of the fresh seeds 800-999, against 182 with them
 # (docs/controller.md "Terrain").
 duration: 20.0
