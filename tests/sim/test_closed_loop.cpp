@@ -28,42 +28,10 @@ SimResult run(const std::string& scenario) {
   return simulate(setup(), loadScenario(dataDir() / "scenarios" / scenario));
 }
 
-// The pre-impact COM state (relative to the stance foot) and the H-LIP orbit the controller
-// regulated it to, at every impact from t_min on, read back from the CSV log.
-struct ImpactErrors {
-  int impacts = 0;
-  double p = 0, v = 0;  // largest |error| over both planes [m], [m/s]
-};
-ImpactErrors impactErrors(const std::filesystem::path& csv, double t_min) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, size_t> col;
-  {
-    std::stringstream ss(line);
-    std::string name;
-    for (size_t i = 0; std::getline(ss, name, ','); ++i) col[name] = i;
-  }
-  ImpactErrors e;
-  std::vector<std::string> prev, row;
-  while (std::getline(in, line)) {
-    row.clear();
-    std::stringstream ss(line);
-    std::string f;
-    while (std::getline(ss, f, ',')) row.push_back(f);
-    auto num = [&](const std::vector<std::string>& r, const char* k) { return std::stod(r.at(col.at(k))); };
-    if (!prev.empty() && row.at(col.at("steps")) != prev.at(col.at("steps")) && num(prev, "t") >= t_min) {
-      ++e.impacts;
-      e.p = std::max({e.p, std::abs(num(prev, "com_x") - num(prev, "nom_p_x")), std::abs(num(prev, "com_y") - num(prev, "nom_p_y"))});
-      e.v = std::max({e.v, std::abs(num(prev, "com_vx") - num(prev, "nom_v_x")), std::abs(num(prev, "com_vy") - num(prev, "nom_v_y"))});
-    }
-    std::swap(prev, row);
-  }
-  return e;
-}
+using Columns = std::map<std::string, std::vector<double>>;
 
 // The columns of a CSV log by name; `stance` reads as 0 (left) or 1 (right).
-std::map<std::string, std::vector<double>> readColumns(const std::filesystem::path& csv) {
+Columns readColumns(const std::filesystem::path& csv) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
@@ -73,7 +41,7 @@ std::map<std::string, std::vector<double>> readColumns(const std::filesystem::pa
     std::string name;
     while (std::getline(ss, name, ',')) names.push_back(name);
   }
-  std::map<std::string, std::vector<double>> cols;
+  Columns cols;
   while (std::getline(in, line)) {
     std::stringstream ss(line);
     std::string f;
@@ -90,6 +58,25 @@ std::map<std::string, std::vector<double>> readColumns(const std::filesystem::pa
   return cols;
 }
 
+// The pre-impact COM state (relative to the stance foot) and the H-LIP orbit the controller
+// regulated it to, at every impact from t_min on, from the CSV log's columns.
+struct ImpactErrors {
+  int impacts = 0;
+  double p = 0, v = 0;  // largest |error| over both planes [m], [m/s]
+};
+ImpactErrors impactErrors(const Columns& c, double t_min) {
+  ImpactErrors e;
+  const auto& steps = c.at("steps");
+  for (size_t i = 1; i < steps.size(); ++i) {
+    const size_t k = i - 1;  // the last tick before the impact
+    if (steps[i] == steps[k] || c.at("t")[k] < t_min) continue;
+    ++e.impacts;
+    e.p = std::max({e.p, std::abs(c.at("com_x")[k] - c.at("nom_p_x")[k]), std::abs(c.at("com_y")[k] - c.at("nom_p_y")[k])});
+    e.v = std::max({e.v, std::abs(c.at("com_vx")[k] - c.at("nom_v_x")[k]), std::abs(c.at("com_vy")[k] - c.at("nom_v_y")[k])});
+  }
+  return e;
+}
+
 TEST(SimClosedLoop, WalksInPlace) {
   const auto csv = std::filesystem::temp_directory_path() / "hzdhlip_walk_in_place_test.csv";
   SimOptions opt;
@@ -103,9 +90,9 @@ TEST(SimClosedLoop, WalksInPlace) {
   // In steady state every impact is on the H-LIP orbit within the push-recovery thresholds
   // (0.02 m, 0.1 m/s; measured 0.015 m, 0.033 m/s). Before step-time adaptation the orbit
   // settled 0.02 m / 0.07 m/s narrower than nominal.
-  const ImpactErrors e = impactErrors(csv, 3.0);
-  const auto c = readColumns(csv);
+  const Columns c = readColumns(csv);
   std::filesystem::remove(csv);
+  const ImpactErrors e = impactErrors(c, 3.0);
   EXPECT_GE(e.impacts, 25);
   EXPECT_LT(e.p, 0.02);
   EXPECT_LT(e.v, 0.1);
