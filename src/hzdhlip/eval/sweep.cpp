@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <chrono>
+#include <csignal>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "hzdhlip/eval/run_record.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
 
@@ -216,34 +219,6 @@ bool Sweep::success(const RunOutcome& o) const {
 
 namespace {
 
-nlohmann::json toJson(const RunOutcome& o) {
-  return {{"ok", o.ok}, {"error", o.error}, {"fell", o.fell}, {"fall_reason", o.fall_reason}, {"pushes", o.pushes},
-          {"recovered", o.recovered}, {"max_recovery_steps", o.max_recovery_steps}, {"vx_rmse", o.vx_rmse},
-          {"final_x", o.final_x}, {"final_y", o.final_y}, {"max_foothold_height", o.max_foothold_height}};
-}
-
-RunOutcome fromJson(const std::string& text) {
-  RunOutcome o;
-  try {
-    const auto j = nlohmann::json::parse(text);
-    o.ok = j.at("ok");
-    o.error = j.at("error");
-    o.fell = j.at("fell");
-    o.fall_reason = j.at("fall_reason");
-    o.pushes = j.at("pushes");
-    o.recovered = j.at("recovered");
-    o.max_recovery_steps = j.at("max_recovery_steps");
-    o.vx_rmse = j.at("vx_rmse");
-    o.final_x = j.at("final_x");
-    o.final_y = j.at("final_y");
-    o.max_foothold_height = j.at("max_foothold_height");
-  } catch (const std::exception&) {
-    o.ok = false;
-    o.error = "worker returned no result (crashed?)";
-  }
-  return o;
-}
-
 void progressBar(size_t done, size_t total) {
   const int width = 30;
   const int filled = total ? static_cast<int>(width * done / total) : width;
@@ -257,18 +232,30 @@ void progressBar(size_t done, size_t total) {
 
 std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
                                const std::function<RunOutcome(const RunSpec&)>& run, bool progress) {
+  RunAllOptions options;
+  options.jobs = jobs;
+  options.progress = progress;
+  return runAll(specs, run, options);
+}
+
+std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs,
+                               const std::function<RunOutcome(const RunSpec&)>& run, const RunAllOptions& options) {
+  using Clock = std::chrono::steady_clock;
   std::vector<RunOutcome> out(specs.size());
-  jobs = std::max(1, jobs);
+  const int jobs = std::max(1, options.jobs);
   struct Worker {
     pid_t pid;
     int fd;
     size_t index;
     std::string data;
+    Clock::time_point start;
+    bool killed = false;
   };
   std::vector<Worker> active;
   size_t next = 0, done = 0;
-  if (progress) progressBar(0, specs.size());
+  if (options.progress) progressBar(0, specs.size());
   std::fflush(stdout);
+  std::fflush(stderr);
   while (done < specs.size()) {
     while (next < specs.size() && static_cast<int>(active.size()) < jobs) {
       int fds[2];
@@ -284,7 +271,7 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
           o.ok = false;
           o.error = e.what();
         }
-        const std::string text = toJson(o).dump();
+        const std::string text = outcomeToJson(o);
         size_t off = 0;
         while (off < text.size()) {
           const ssize_t w = write(fds[1], text.data() + off, text.size() - off);
@@ -295,18 +282,37 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
         _exit(0);
       }
       close(fds[1]);
-      active.push_back(Worker{pid, fds[0], next, {}});
+      active.push_back(Worker{pid, fds[0], next, {}, Clock::now()});
       ++next;
     }
-    // Read whatever the workers have written; a closed pipe means the worker is done.
+    // Wait for output, at most until the nearest run time limit.
+    int wait_ms = -1;
+    if (options.timeout > 0) {
+      const auto now = Clock::now();
+      double nearest = 1e9;
+      for (const auto& w : active) {
+        if (w.killed) continue;
+        nearest = std::min(nearest, options.timeout - std::chrono::duration<double>(now - w.start).count());
+      }
+      if (nearest < 1e9) wait_ms = std::max(0, static_cast<int>(std::ceil(nearest * 1000)));
+    }
     std::vector<pollfd> pfds;
     for (const auto& w : active) pfds.push_back(pollfd{w.fd, POLLIN, 0});
-    if (poll(pfds.data(), pfds.size(), -1) < 0 && errno != EINTR) {
+    if (poll(pfds.data(), pfds.size(), wait_ms) < 0 && errno != EINTR) {
       throw SolveError(std::string("eval: poll: ") + std::strerror(errno));
+    }
+    if (options.timeout > 0) {
+      const auto now = Clock::now();
+      for (auto& w : active) {
+        if (!w.killed && std::chrono::duration<double>(now - w.start).count() >= options.timeout) {
+          kill(w.pid, SIGKILL);  // its pipe closes, which the loop below sees
+          w.killed = true;
+        }
+      }
     }
     for (size_t i = 0; i < active.size();) {
       char buf[4096];
-      if (!(pfds[i].revents & (POLLIN | POLLHUP | POLLERR))) {
+      if (!(pfds[i].revents & (POLLIN | POLLHUP | POLLERR)) && !active[i].killed) {
         ++i;
         continue;
       }
@@ -316,18 +322,30 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
         ++i;
         continue;
       }
+      if (n < 0 && errno == EINTR) {
+        ++i;
+        continue;
+      }
       close(active[i].fd);
       int status = 0;
       waitpid(active[i].pid, &status, 0);
-      out[active[i].index] = fromJson(active[i].data);
-      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        out[active[i].index].ok = false;
-        out[active[i].index].error = "worker terminated abnormally";
+      RunOutcome& o = out[active[i].index];
+      o = outcomeFromJson(active[i].data);
+      if (active[i].killed) {
+        o = RunOutcome{};
+        o.ok = false;
+        o.timed_out = true;
+        o.error = fmt::format("exceeded the run time limit of {:g} s", options.timeout);
+      } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        o.ok = false;
+        o.error = "worker terminated abnormally";
       }
+      o.wall_seconds = std::chrono::duration<double>(Clock::now() - active[i].start).count();
+      if (options.on_done) options.on_done(active[i].index, o);
       active.erase(active.begin() + static_cast<long>(i));
       pfds.erase(pfds.begin() + static_cast<long>(i));
       ++done;
-      if (progress) progressBar(done, specs.size());
+      if (options.progress) progressBar(done, specs.size());
     }
   }
   return out;
@@ -378,6 +396,7 @@ std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSp
   for (size_t i = 0; i < out.size(); ++i) {
     out[i].success_rate = out[i].runs ? static_cast<double>(out[i].successes) / out[i].runs : 0.0;
     out[i].mean_recovery_steps = recovered_count[i] ? recovered_sum[i] / recovered_count[i] : 0.0;
+    out[i].recovered_runs = recovered_count[i];
   }
   return out;
 }

@@ -63,6 +63,8 @@ struct RunOutcome {
   double vx_rmse = 0;
   double final_x = 0, final_y = 0;  // the torso at the end of the run (world) [m]
   double max_foothold_height = 0;   // highest foot contact point of the run (world z) [m]
+  bool timed_out = false;           // killed at the run time limit (ok = false)
+  double wall_seconds = 0;          // from the worker's start to its result [s]
   bool success(int max_steps = -1) const {
     return ok && !fell && recovered == pushes && (max_steps <= 0 || pushes == 0 || max_recovery_steps <= max_steps);
   }
@@ -73,6 +75,7 @@ struct CellSummary {
   int runs = 0, successes = 0, falls = 0, errors = 0;
   double success_rate = 0;
   double mean_recovery_steps = 0;   // over recovered pushes
+  int recovered_runs = 0;           // the runs mean_recovery_steps is over (ok, >= 1 push recovered)
   int max_recovery_steps = 0;
   double max_foothold_height = 0;   // over the cell's runs [m]
   std::vector<std::string> fall_reasons;  // one per fallen run: "repeat R: reason"
@@ -93,6 +96,18 @@ std::vector<RunSpec> expand(const Sweep& sweep);
 // with ok = false instead of taking the sweep down.
 std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
                                const std::function<RunOutcome(const RunSpec&)>& run, bool progress = true);
+
+// The same with a per-run time limit and a call as each run finishes (in the parent, in
+// the order the runs finish), e.g. to append its record to a runs file.
+struct RunAllOptions {
+  int jobs = 1;
+  bool progress = true;
+  double timeout = 0;  // > 0: a worker still running after this many seconds is killed
+                       // (SIGKILL) and its outcome is ok = false, timed_out = true
+  std::function<void(size_t index, const RunOutcome& outcome)> on_done;
+};
+std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs,
+                               const std::function<RunOutcome(const RunSpec&)>& run, const RunAllOptions& options);
 
 std::vector<CellSummary> summarise(const Sweep& sweep, const std::vector<RunSpec>& specs,
                                    const std::vector<RunOutcome>& outcomes);

@@ -640,4 +640,101 @@ std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
   return written;
 }
 
+// ---------------------------------------------------------------------------------------
+
+namespace {
+// gnuplot tics naming categories 0, 1, ...: ("a" 0, "b" 1, ...).
+std::string categoryTics(const std::vector<std::string>& labels) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < labels.size(); ++i) s += (i ? ", " : "") + quote(labels[i]) + " " + std::to_string(i);
+  return s + ")";
+}
+}  // namespace
+
+void plotHeatMap(const fs::path& file, const std::string& title, const HeatMap& map) {
+  const std::size_t nx = map.x.size(), ny = map.y.size();
+  if (nx == 0 || ny == 0) throw InputError(file.string() + ": heat map: expected at least one cell");
+  checkSameSize(file.string() + ": heat map rows", map.values.size(), "y labels", ny);
+  checkSameSize(file.string() + ": heat map text rows", map.text.size(), "y labels", ny);
+  for (std::size_t r = 0; r < ny; ++r) {
+    checkSameSize(file.string() + ": heat map row " + std::to_string(r), map.values[r].size(), "x labels", nx);
+    checkSameSize(file.string() + ": heat map text row " + std::to_string(r), map.text[r].size(), "x labels", nx);
+  }
+  if (!(map.zmin < map.zmax)) throw InputError(file.string() + ": heat map: expected zmin < zmax");
+  Panel p;
+  p.title = title;
+  p.xlabel = map.xlabel;
+  p.ylabel = map.ylabel;
+  Curve cells, missing;
+  cells.style = "with image pixels";
+  cells.using_spec = "1:2:3";
+  cells.cols.assign(3, {});
+  missing.style = "with points pt 5 ps 3 lc rgb '#bbbbbb'";
+  missing.cols.assign(2, {});
+  for (std::size_t r = 0; r < ny; ++r) {
+    for (std::size_t c = 0; c < nx; ++c) {
+      cells.cols[0].push_back(static_cast<double>(c));
+      cells.cols[1].push_back(static_cast<double>(r));
+      cells.cols[2].push_back(map.values[r][c]);
+      if (!std::isfinite(map.values[r][c])) {
+        missing.cols[0].push_back(static_cast<double>(c));
+        missing.cols[1].push_back(static_cast<double>(r));
+      }
+    }
+  }
+  p.curves.push_back(cells);
+  if (!missing.cols[0].empty()) p.curves.push_back(missing);
+  p.settings = {"set palette defined (0 '#d62728', 0.5 '#ffdd55', 1 '#2ca02c')",
+                "set cbrange [" + number(map.zmin) + ":" + number(map.zmax) + "]",
+                "set cblabel " + quote(map.zlabel),
+                "set xrange [-0.5:" + number(nx - 0.5) + "]",
+                "set yrange [-0.5:" + number(ny - 0.5) + "]",
+                "set xtics " + categoryTics(map.x) + (nx > 8 ? " rotate by 45 right" : ""),
+                "set ytics " + categoryTics(map.y),
+                "unset grid",
+                "set key off"};
+  // The cell texts as labels in the middle of their squares.
+  for (std::size_t r = 0; r < ny; ++r) {
+    for (std::size_t c = 0; c < nx; ++c) {
+      if (map.text[r][c].empty()) continue;
+      p.settings.push_back("set label " + quote(map.text[r][c]) + " at " + std::to_string(c) + "," +
+                           std::to_string(r) + " center front font ',10'");
+    }
+  }
+  Figure f;
+  f.width = std::max(700, 90 * static_cast<int>(nx) + 300);
+  f.height = std::max(450, 60 * static_cast<int>(ny) + 200);
+  f.panels = {p};
+  render(file, f);
+}
+
+void plotBarChart(const fs::path& file, const std::string& title, const std::string& ylabel,
+                  const std::vector<std::string>& labels, const std::vector<double>& counts) {
+  checkSameSize(file.string() + ": bar chart labels", labels.size(), "counts", counts.size());
+  checkNonEmpty(file.string() + ": bar chart", labels.size());
+  Panel p;
+  p.title = title;
+  p.ylabel = ylabel;
+  std::vector<double> x(labels.size());
+  double top = 1;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = static_cast<double>(i);
+    top = std::max(top, counts[i]);
+  }
+  p.settings = {"set style fill solid 0.8 border -1", "set boxwidth 0.6",
+                "set xrange [-0.6:" + number(labels.size() - 0.4) + "]", "set yrange [0:" + number(top * 1.15) + "]",
+                "set xtics " + categoryTics(labels) + " rotate by 20 right", "set key off", "set bmargin 8"};
+  Curve bars = lineCurve("", x, counts, std::string("with boxes lc rgb '") + kBlue + "'");
+  Curve numbers;
+  numbers.style = "with labels offset 0,0.8";
+  numbers.using_spec = "1:2:(sprintf('%d', int($2)))";
+  numbers.cols = {x, counts};
+  p.curves = {bars, numbers};
+  Figure f;
+  f.width = std::max(700, 110 * static_cast<int>(labels.size()) + 200);
+  f.height = 550;
+  f.panels = {p};
+  render(file, f);
+}
+
 }  // namespace hzdhlip::viz

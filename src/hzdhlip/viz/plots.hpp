@@ -142,4 +142,26 @@ void plotPushRecovery(const std::filesystem::path& file, const std::string& titl
 // atomically; an error stops at the file that failed.
 std::vector<std::filesystem::path> plotGait(const std::filesystem::path& dir, const Gait& gait);
 
+// ---------------------------------------------------------------------------------------
+// Grids and counts (the figures of a sweep, viz/sweep_figures.hpp).
+
+// A heat map of values[row][col] over categorical axes: one coloured square per cell
+// (colour scale from zmin to zmax, `zlabel` on the colour bar), the cell's `text` printed
+// in it, `x` labels along the bottom, `y` labels up the side. NaN values are drawn grey
+// (e.g. no runs in that cell). Sizes: values has y.size() rows of x.size() entries, text
+// likewise; at least one cell; zmin < zmax.
+struct HeatMap {
+  std::string xlabel, ylabel, zlabel;
+  std::vector<std::string> x, y;
+  std::vector<std::vector<double>> values;
+  std::vector<std::vector<std::string>> text;
+  double zmin = 0, zmax = 1;
+};
+void plotHeatMap(const std::filesystem::path& file, const std::string& title, const HeatMap& map);
+
+// A bar chart of counts per category (e.g. runs per fall reason), the count written above
+// each bar. Sizes: labels and counts equal, at least one.
+void plotBarChart(const std::filesystem::path& file, const std::string& title, const std::string& ylabel,
+                  const std::vector<std::string>& labels, const std::vector<double>& counts);
+
 }  // namespace hzdhlip::viz
