@@ -68,6 +68,7 @@ if(HZDHLIP_BUILD_TESTS)
   add_dependencies(hzdhlip_tests hzdhlip)
   include(GoogleTest)
   gtest_discover_tests(hzdhlip_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  add_subdirectory(tests/slurm)  # a real single-node Slurm cluster (tests/slurm/CMakeLists.txt)
 endif()
 
 # Examples: small programs that use the library directly; each also runs as a test.

@@ -1,6 +1,8 @@
 // hzdhlip library: a gait library over a range of speeds, each gait warm-started from
 // its neighbour; written only when every speed solved. With --init LIBRARY, an existing
-// library is extended: its gaits are kept and warm-start the new speeds.
+// library is extended: its gaits are kept and warm-start the new speeds. With --slurm DIR,
+// Slurm jobs that solve the positive and negative branches in parallel and merge them
+// (`hzdhlip library merge`; docs/cluster.md).
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "library_parts.hpp"
 
 namespace hzdhlip::app {
 namespace {
@@ -30,20 +33,28 @@ RunFn setupLibrary(CLI::App& sub) {
   struct Opts {
     std::string vx, robot, model, config, init, out;
     bool json = false;
+    LibrarySlurmOptions slurm;
   };
   auto o = std::make_shared<Opts>();
   o->robot = defaultRobotConfigPath().string();
   o->config = hzd::defaultHzdConfigPath().string();
-  sub.add_option("--vx", o->vx, "Speeds MIN:STEP:MAX [m/s] (or one speed)")->required();
+  sub.add_option("--vx", o->vx, "Speeds MIN:STEP:MAX [m/s] (or one speed)");
   sub.add_option("--robot", o->robot, "Robot file (feet, mirror, standing posture)")->capture_default_str();
   sub.add_option("--model", o->model, "MuJoCo model (default: the robot file's)");
   sub.add_option("--config", o->config, "Optimiser options (YAML)")->capture_default_str();
   sub.add_option("--init", o->init,
                  "Existing library to extend: its gaits are kept in --out (speeds already in it are not solved "
                  "again) and the new speeds are warm-started from the nearest gait; --out may be the same file");
-  sub.add_option("--out", o->out, "Library file to write (.yaml or .json), only when all speeds solve")->required();
+  sub.add_option("--out", o->out, "Library file to write (.yaml or .json), only when all speeds solve");
   sub.add_flag("--json", o->json, "Print one JSON summary on stdout");
-  return [o]() {
+  addLibrarySlurmOptions(sub, o->slurm);
+  const auto merge = addLibraryMergeCommand(sub);
+  return [o, merge]() {
+    if (merge.parsed()) return merge.run();
+    if (o->vx.empty() || o->out.empty()) throw InputError("library: --vx and --out are required");
+    if (!o->slurm.dir.empty()) {
+      return writeLibrarySlurm(o->slurm, LibraryArgs{o->vx, o->robot, o->model, o->config, o->init, o->out}, o->json);
+    }
     const auto speeds = hzd::parseSpeedRange(o->vx);
     const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
     const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);

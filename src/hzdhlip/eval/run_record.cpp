@@ -59,7 +59,7 @@ std::string runName(int cell, int repeat) {
 }  // namespace
 
 std::string scenarioHash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;  // the FNV-1a 64-bit offset basis
   for (const unsigned char c : text) {
     h ^= c;
     h *= 1099511628211ull;
