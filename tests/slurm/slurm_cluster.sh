@@ -98,7 +98,8 @@ CONF
     slurm_log "slurmctld did not start: $(tail -n 5 "$d/slurmctld.err" "$d/slurmctld.log" 2>/dev/null)"
     return 1
   fi
-  if ! slurmd -f "$SLURM_CONF" -N hzdtest 2>"$d/slurmd.err"; then
+  # Niced, as its tasks (which inherit it) share the machine with other work.
+  if ! nice -n 10 slurmd -f "$SLURM_CONF" -N hzdtest 2>"$d/slurmd.err"; then
     slurm_log "slurmd did not start: $(tail -n 5 "$d/slurmd.err" "$d/slurmd.log" 2>/dev/null)"
     return 1
   fi
