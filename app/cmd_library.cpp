@@ -13,18 +13,10 @@
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/progress.hpp"
 
 namespace hzdhlip::app {
 namespace {
-
-// [#####.....] 3/9  vx = 0.20 m/s  ...
-void printBar(int done, int total, const std::string& text) {
-  const int width = 20;
-  const int filled = total > 0 ? done * width / total : width;
-  std::fprintf(stderr, "\r[%s%s] %d/%d %s\033[K", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total, text.c_str());
-  std::fflush(stderr);
-}
 
 RunFn setupLibrary(CLI::App& sub) {
   struct Opts {
@@ -51,6 +43,7 @@ RunFn setupLibrary(CLI::App& sub) {
     if (ext != ".yaml" && ext != ".yml" && ext != ".json") {
       throw InputError(o->out + ": unsupported file extension '" + ext + "' (expected .yaml, .yml or .json)");
     }
+    const ProgressBar bar(20);
     std::string current;
     int done_count = 0, total_count = static_cast<int>(speeds.size());
     auto progress = [&](int done, int total, const hzd::LibraryEntry& e, bool finished) {
@@ -64,21 +57,20 @@ RunFn setupLibrary(CLI::App& sub) {
           std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s (cold)", e.vx);
         }
         current = buf;
-        printBar(done, total, current);
+        bar.draw(done, total, current);
         return;
       }
       std::snprintf(buf, sizeof(buf), "vx = %+.3f m/s: %s, %d iterations, %.1f s, violation %.1e%s", e.vx,
                     e.solution.status.c_str(), e.solution.iterations, e.solution.seconds,
                     e.solution.constraint_violation, e.retried_cold ? " (cold retry)" : "");
-      printBar(done, total, buf);
-      std::fprintf(stderr, "\n");
+      bar.line(done, total, buf);
     };
     auto iteration = [&](const hzd::IterationInfo& it) {
       if (it.iteration % 10 == 0) {
         char buf[256];
         std::snprintf(buf, sizeof(buf), "%s  iter %d  obj %.4e  inf_pr %.1e", current.c_str(), it.iteration,
                       it.objective, it.inf_pr);
-        printBar(done_count, total_count, buf);
+        bar.draw(done_count, total_count, buf);
       }
       return true;
     };

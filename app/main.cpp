@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/version.hpp"
 
 namespace hzdhlip::app {
 std::vector<CommandSpec>& commandRegistry() {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"hzdhlip: HZD gait generation and H-LIP stabilised walking for point-foot bipeds"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hzdhlip ") + HZDHLIP_VERSION);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Debug logging on stderr");
 

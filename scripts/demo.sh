@@ -13,7 +13,7 @@ build_dir=${HZDHLIP_BUILD_DIR:-build}
 scenario=data/scenarios/velocity_tracking.yaml
 start=$(date +%s)
 
-scripts/setup.sh "$build_dir"
+scripts/setup.sh "$build_dir" hzdhlip   # the tool only: no tests, benchmarks or bindings
 tool=$build_dir/hzdhlip
 command -v xvfb-run >/dev/null || { echo "demo: xvfb-run not found (install xvfb)" >&2; exit 2; }
 mkdir -p "$out"

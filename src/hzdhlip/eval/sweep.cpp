@@ -16,6 +16,7 @@
 #include <set>
 
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/progress.hpp"
 #include "hzdhlip/util/files.hpp"
 
 namespace hzdhlip::eval {
@@ -244,15 +245,6 @@ RunOutcome fromJson(const std::string& text) {
   return o;
 }
 
-void progressBar(size_t done, size_t total) {
-  const int width = 30;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\r[%s%s] %zu/%zu runs", std::string(filled, '=').c_str(),
-               std::string(width - filled, ' ').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
 }  // namespace
 
 std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
@@ -267,7 +259,8 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
   };
   std::vector<Worker> active;
   size_t next = 0, done = 0;
-  if (progress) progressBar(0, specs.size());
+  const ProgressBar bar;
+  if (progress) bar.draw(0, specs.size(), "runs");
   std::fflush(stdout);
   while (done < specs.size()) {
     while (next < specs.size() && static_cast<int>(active.size()) < jobs) {
@@ -327,7 +320,11 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
       active.erase(active.begin() + static_cast<long>(i));
       pfds.erase(pfds.begin() + static_cast<long>(i));
       ++done;
-      if (progress) progressBar(done, specs.size());
+      if (progress && done == specs.size()) {
+        bar.line(done, specs.size(), "runs");
+      } else if (progress) {
+        bar.draw(done, specs.size(), "runs");
+      }
     }
   }
   return out;

@@ -1,5 +1,7 @@
 #include "hzdhlip/util/files.hpp"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -42,9 +44,29 @@ std::string readTextFile(const std::filesystem::path& path) {
   return ss.str();
 }
 
+namespace {
+// The file this code was loaded from: the shared library, or the executable it is linked into.
+std::filesystem::path loadedFrom() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&loadedFrom), &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code ec;
+  const std::filesystem::path file = std::filesystem::canonical(info.dli_fname, ec);
+  return ec ? std::filesystem::path() : file;
+}
+}  // namespace
+
 std::filesystem::path dataDir() {
   if (const char* env = std::getenv("HZDHLIP_DATA"); env && *env) return env;
-  return HZDHLIP_DATA_DIR;
+  // Installed: <prefix>/lib/libhzdhlip_core.so -> <prefix>/share/hzdhlip (the build tree has
+  // the same layout, with share/hzdhlip a link to the source tree's data/).
+  const std::filesystem::path from = loadedFrom();
+  if (!from.empty()) {
+    const std::filesystem::path dir = (from.parent_path() / HZDHLIP_DATA_RELATIVE).lexically_normal();
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) return dir;
+  }
+  throw InputError("bundled data not found (looked for " HZDHLIP_DATA_RELATIVE " next to '" + from.string() +
+                   "'); set HZDHLIP_DATA to the data folder");
 }
 
 }  // namespace hzdhlip

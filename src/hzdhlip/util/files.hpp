@@ -18,8 +18,9 @@ void writeFileAtomic(const std::filesystem::path& path,
 // Reads a whole text file; throws InputError naming the file when it cannot.
 std::string readTextFile(const std::filesystem::path& path);
 
-// The directory of bundled data (models, gaits, scenarios): $HZDHLIP_DATA if set,
-// else the source tree's data/ folder compiled in.
+// The directory of bundled data (models, gaits, scenarios): $HZDHLIP_DATA if set, else
+// share/hzdhlip of the prefix the library was loaded from (lib/ and share/ side by side, as
+// installed and in the build tree). InputError when neither exists.
 std::filesystem::path dataDir();
 
 }  // namespace hzdhlip

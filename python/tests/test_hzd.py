@@ -1,0 +1,53 @@
+"""Gait optimisation from Python: progress through the callback with the GIL released, and
+the callback stops the solve."""
+import threading
+
+import hzdhlip
+
+
+def coarse():
+    return hzdhlip.load_hzd_config(hzdhlip.data_dir() / "hzd" / "coarse.yaml")
+
+
+def test_callback_stops_the_solve_and_the_gil_is_released():
+    seen = []
+    ticks = []
+    done = threading.Event()
+
+    def count():  # runs only while solve_gait has released the GIL
+        while not done.is_set():
+            ticks.append(1)
+            done.wait(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        r = hzdhlip.solve_gait(0.3, coarse(), progress=lambda info: seen.append(info["iteration"]) or len(seen) < 5)
+    finally:
+        done.set()
+        t.join()
+    assert seen[:5] == list(range(5))
+    assert len(seen) == 5 and not r["success"] and r["gait"] is None
+    assert len(ticks) > 3
+
+
+def test_exception_in_callback_is_raised():
+    def boom(info):
+        raise KeyError("stop here")
+
+    try:
+        hzdhlip.solve_gait(0.3, coarse(), progress=boom)
+    except KeyError as e:
+        assert "stop here" in str(e)
+    else:
+        raise AssertionError("the callback's exception was swallowed")
+
+
+def test_warm_start_at_a_solution_solves(library):
+    # The bundled library was solved with these options: started at its 0.3 m/s gait the
+    # optimiser is at a solution already.
+    config = coarse()
+    gait = library.interpolate(0.3)
+    r = hzdhlip.solve_gait(gait.vx, config, init=gait)
+    assert r["success"], r["status"]
+    assert abs(r["gait"].period - gait.period) < 1e-9

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The installed package, as a user gets it: installs BUILD_DIR to a fresh prefix, builds
+# the downstream project tests/install/downstream against it with find_package(hzdhlip)
+# (hzdhlip::core only; checks that neither IPOPT nor GL is on its link line), runs its
+# controller on the installed ADAM data, checks hzdhlip.pc and `hzdhlip --version`, then runs
+# the Python example and the pytest suite against the installed Python package.
+# Usage: tests/install/run.sh [BUILD_DIR]     (a configured and built tree; default build)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+src=$PWD
+build=$(cd "${1:-build}" && pwd)
+prefix=$build/install-test
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+fail() { echo "install test: $*" >&2; exit 1; }
+
+rm -rf "$prefix"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+libdir=$prefix/$(cache CMAKE_INSTALL_LIBDIR)
+[ -d "$prefix/share/hzdhlip/models/adam" ] || fail "no bundled data in $prefix/share/hzdhlip"
+# Nothing the installed libraries and tool carry may point into the build machine's checkout.
+if grep -rlF "$src/data" "$libdir" "$prefix/bin" >/dev/null; then fail "an installed file names $src/data"; fi
+# Run away from the checkout, with no data override: everything comes from the prefix.
+unset HZDHLIP_DATA
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "== hzdhlip --version, pkg-config =="
+"$prefix/bin/hzdhlip" --version | grep -qx "hzdhlip $(cache CMAKE_PROJECT_VERSION)" || fail "--version"
+PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --modversion hzdhlip
+PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --cflags --libs hzdhlip
+
+echo "== downstream C++ project (find_package(hzdhlip), hzdhlip::core) =="
+cmake -S tests/install/downstream -B "$work/downstream" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/downstream" >/dev/null
+if ldd "$work/downstream/walk_core" | grep -E 'ipopt|glfw|libGL|libOpenGL'; then
+  fail "hzdhlip::core brought the optimiser or GL onto the link line"
+fi
+ldd "$work/downstream/walk_core" | grep -q "$libdir/libhzdhlip_core.so" || fail "walk_core does not use the installed library"
+(cd "$work" && ./downstream/walk_core 3) | tee "$work/walk_core.json"
+
+echo "== Python: the example of docs/python.md and the pytest suite =="
+export PYTHONPATH=$prefix/$(cache HZDHLIP_PYTHON_INSTALL_DIR)
+export PATH=$prefix/bin:$PATH
+export PYTHONDONTWRITEBYTECODE=1
+export HZDHLIP_DOWNSTREAM_RESULT=$work/walk_core.json
+(cd "$work" && /usr/bin/python3 -c 'import hzdhlip, sys; sys.exit(0 if hzdhlip.__file__.startswith(sys.argv[1]) else 1)' "$prefix") ||
+  fail "python3 does not import the installed hzdhlip"
+(cd "$work" && /usr/bin/python3 "$src/python/examples/walk.py")
+(cd "$work" && /usr/bin/python3 -m pytest -q -p no:cacheprovider "$src/python/tests")
+echo "install test: passed"
