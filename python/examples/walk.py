@@ -20,7 +20,8 @@ assert not metrics["fell"]
 robot = hzdhlip.Robot()
 controller = hzdhlip.Controller(robot, library)
 sim = hzdhlip.MujocoSim(robot)
-sim.reset_keyframe("stand")
+in_place = library.interpolate(0.0)
+sim.set_state(in_place.q[0], in_place.qd[0])  # on the walking-in-place orbit, just after touchdown
 state = hzdhlip.RobotState(sim.time, *sim.state())
 controller.reset(state)
 command = hzdhlip.Command(vx=0.3)

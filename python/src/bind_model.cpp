@@ -84,6 +84,15 @@ void bindModel(py::module_& m) {
             mj_forward(s.robot->mj.get(), s.d.get());
           },
           py::arg("name"), "Resets to one of the model's keyframes (ADAM: 'stand')")
+      .def(
+          "set_state",
+          [](MujocoSim& s, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+            const auto n = s.robot->model.n;
+            if (q.size() != n || qd.size() != n) throw InputError("set_state: expected q and qd of size " + std::to_string(n));
+            dyn::toMujoco(s.robot->model, q, qd, s.d->qpos, s.d->qvel);
+            mj_forward(s.robot->mj.get(), s.d.get());
+          },
+          py::arg("q"), py::arg("qd"), "Sets the state from (q, qd) in the dynamics model's coordinates")
       .def_property_readonly("time", [](const MujocoSim& s) { return s.d->time; })
       .def_property_readonly("timestep", [](const MujocoSim& s) { return s.robot->mj->opt.timestep; })
       .def(

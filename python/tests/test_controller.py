@@ -14,7 +14,8 @@ def walk(robot, library, seconds):
     """The loop of tests/install/downstream/main.cpp, tick for tick."""
     controller = hzdhlip.Controller(robot, library)
     sim = hzdhlip.MujocoSim(robot)
-    sim.reset_keyframe("stand")
+    in_place = library.interpolate(0.0)  # start on its orbit: the first node
+    sim.set_state(in_place.q[0], in_place.qd[0])
     state = hzdhlip.RobotState(sim.time, *sim.state())
     command = hzdhlip.Command()
     first = True

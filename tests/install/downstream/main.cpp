@@ -1,6 +1,6 @@
 // Embedding the installed hzdhlip controller (hzdhlip::core only) in a hand-written MuJoCo
-// loop on the installed ADAM data: stand at the model's `stand` keyframe, walk at 0.3 m/s
-// after 1 s, 1 kHz control. Prints one JSON line: {"t", "steps", "x", "fell"}; exit 1 on a fall.
+// loop on the installed ADAM data: start on the walking-in-place gait's orbit, walk at
+// 0.3 m/s after 1 s, 1 kHz control. Prints one JSON line: {"t", "steps", "x", "fell"}; exit 1 on a fall.
 //
 //   walk_core [seconds]     (default 3)
 #include <cstdio>
@@ -12,7 +12,6 @@
 #include "hzdhlip/gait/gait.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/model/robot_config.hpp"
-#include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
 #include "hzdhlip/version.hpp"
 
@@ -30,10 +29,14 @@ int main(int argc, char** argv) {
     control::Controller controller(model, robot, library, config);
     std::fprintf(stderr, "hzdhlip %s, data in %s\n", HZDHLIP_VERSION, dataDir().c_str());
 
-    const int stand = mj_name2id(m.get(), mjOBJ_KEY, "stand");
-    if (stand < 0) throw InputError("the model has no keyframe 'stand'");
-    mj_resetDataKeyframe(m.get(), d.get(), stand);
-    mj_forward(m.get(), d.get());
+    // Start on the periodic orbit of the walking-in-place gait: its first node, just after
+    // touchdown (coordinates relative to the stance foot, which is on the floor).
+    const Gait in_place = interpolate(library, 0.0);
+    {
+      const Eigen::VectorXd q0 = in_place.q.row(0).transpose(), qd0 = in_place.qd.row(0).transpose();
+      dyn::toMujoco(model, q0, qd0, d->qpos, d->qvel);
+      mj_forward(m.get(), d.get());
+    }
     const int torso = mj_name2id(m.get(), mjOBJ_BODY, robot.torso_body.c_str());
 
     control::RobotState state;
