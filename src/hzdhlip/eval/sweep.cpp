@@ -19,6 +19,7 @@
 
 #include "hzdhlip/eval/run_record.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/progress.hpp"
 #include "hzdhlip/util/files.hpp"
 
 namespace hzdhlip::eval {
@@ -217,19 +218,6 @@ bool Sweep::success(const RunOutcome& o) const {
           (o.final_x >= region_x[0] && o.final_x <= region_x[1] && o.final_y >= region_y[0] && o.final_y <= region_y[1]));
 }
 
-namespace {
-
-void progressBar(size_t done, size_t total) {
-  const int width = 30;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\r[%s%s] %zu/%zu runs", std::string(filled, '=').c_str(),
-               std::string(width - filled, ' ').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
-}  // namespace
-
 std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
                                const std::function<RunOutcome(const RunSpec&)>& run, bool progress) {
   RunAllOptions options;
@@ -253,7 +241,8 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs,
   };
   std::vector<Worker> active;
   size_t next = 0, done = 0;
-  if (options.progress) progressBar(0, specs.size());
+  const ProgressBar bar;
+  if (options.progress) bar.draw(0, specs.size(), "runs");
   std::fflush(stdout);
   std::fflush(stderr);
   while (done < specs.size()) {
@@ -345,7 +334,11 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs,
       active.erase(active.begin() + static_cast<long>(i));
       pfds.erase(pfds.begin() + static_cast<long>(i));
       ++done;
-      if (options.progress) progressBar(done, specs.size());
+      if (options.progress && done == specs.size()) {
+        bar.line(done, specs.size(), "runs");
+      } else if (options.progress) {
+        bar.draw(done, specs.size(), "runs");
+      }
     }
   }
   return out;
