@@ -24,15 +24,21 @@ unset HZDHLIP_DATA
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-echo "== hzdhlip --version, pkg-config =="
+echo "== hzdhlip --version, hzdhlip.pc =="
 "$prefix/bin/hzdhlip" --version | grep -qx "hzdhlip $(cache CMAKE_PROJECT_VERSION)" || fail "--version"
-PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --modversion hzdhlip
-PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --cflags --libs hzdhlip
+export PKG_CONFIG_PATH=$libdir/pkgconfig
+pkg-config --modversion hzdhlip | grep -qx "$(cache CMAKE_PROJECT_VERSION)" || fail "hzdhlip.pc version"
+# The same downstream program, compiled with pkg-config's flags instead of CMake.
+# shellcheck disable=SC2046
+c++ -std=c++20 -O1 tests/install/downstream/main.cpp $(pkg-config --cflags --libs hzdhlip) -Wl,-rpath,"$libdir" \
+  -o "$work/walk_pc"
+(cd "$work" && ./walk_pc 1) >/dev/null || fail "the pkg-config build does not run"
 
 echo "== downstream C++ project (find_package(hzdhlip), hzdhlip::core) =="
 cmake -S tests/install/downstream -B "$work/downstream" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/downstream" >/dev/null
-if ldd "$work/downstream/walk_core" | grep -E 'ipopt|glfw|libGL|libOpenGL'; then
+if grep -E 'ipopt|glfw|libGL|hzdhlip_(hzd|sim|viz)' "$work/downstream/CMakeFiles/walk_core.dir/link.txt" ||
+   ldd "$work/downstream/walk_core" | grep -E 'ipopt|glfw|libGL|libOpenGL|hzdhlip_(hzd|sim|viz)'; then
   fail "hzdhlip::core brought the optimiser or GL onto the link line"
 fi
 ldd "$work/downstream/walk_core" | grep -q "$libdir/libhzdhlip_core.so" || fail "walk_core does not use the installed library"
