@@ -55,6 +55,7 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/hzdhlip/versio
 # (a new file joins its folder's library). hzdhlip_add_library(NAME FOLDERS...).
 function(hzdhlip_add_library name)
   set(sources)
+  set_property(GLOBAL APPEND PROPERTY HZDHLIP_LIBRARY_FOLDERS ${ARGN})
   foreach(folder ${ARGN})
     file(GLOB folder_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hzdhlip/${folder}/*.cpp)
     list(APPEND sources ${folder_sources})
@@ -102,6 +103,16 @@ target_link_libraries(hzdhlip_sim PUBLIC hzdhlip::core
 # (MuJoCo loads libGL itself at run time).
 hzdhlip_add_library(viz viz)
 target_link_libraries(hzdhlip_viz PUBLIC hzdhlip::core PRIVATE glfw spdlog::spdlog)
+
+# Every folder of src/hzdhlip/ with sources must belong to a library.
+get_property(assigned GLOBAL PROPERTY HZDHLIP_LIBRARY_FOLDERS)
+file(GLOB folders LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/src/hzdhlip ${PROJECT_SOURCE_DIR}/src/hzdhlip/*)
+foreach(folder ${folders})
+  file(GLOB folder_sources ${PROJECT_SOURCE_DIR}/src/hzdhlip/${folder}/*.cpp)
+  if(folder_sources AND NOT folder IN_LIST assigned)
+    message(FATAL_ERROR "src/hzdhlip/${folder}/ is in no library: add it to one hzdhlip_add_library() call")
+  endif()
+endforeach()
 
 set(HZDHLIP_LIBRARIES hzdhlip_core hzdhlip_hzd hzdhlip_sim hzdhlip_viz)
 # All four, for the project's own tool, tests and benchmarks (not installed).
