@@ -49,8 +49,11 @@ export PYTHONPATH=$prefix/$(cache HZDHLIP_PYTHON_INSTALL_DIR)
 export PATH=$prefix/bin:$PATH
 export PYTHONDONTWRITEBYTECODE=1
 export HZDHLIP_DOWNSTREAM_RESULT=$work/walk_core.json
-(cd "$work" && /usr/bin/python3 -c 'import hzdhlip, sys; sys.exit(0 if hzdhlip.__file__.startswith(sys.argv[1]) else 1)' "$prefix") ||
-  fail "python3 does not import the installed hzdhlip"
+# The installed module, its installed libraries (they find the data next to themselves).
+(cd "$work" && /usr/bin/python3 -c '
+import hzdhlip, sys
+ok = hzdhlip.__file__.startswith(sys.argv[1]) and str(hzdhlip.data_dir()) == sys.argv[1] + "/share/hzdhlip"
+sys.exit(0 if ok else 1)' "$prefix") || fail "python3 does not use the installed hzdhlip and its data"
 (cd "$work" && /usr/bin/python3 "$src/python/examples/walk.py")
 (cd "$work" && /usr/bin/python3 -m pytest -q -p no:cacheprovider "$src/python/tests")
 echo "install test: passed"
