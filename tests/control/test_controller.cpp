@@ -344,8 +344,7 @@ TEST(ControlController, HeadingFollowsTheTorsoYawBeyondTheDeadband) {
   RobotState s = standingState();
   on.reset(s);
   off.reset(s);
-  int base = -1;
-  for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
+  const int base = a.model.baseQ();
   ASSERT_GE(base, 0);
   s.q[base + 5] = 0.3;  // the torso yawed by a push, held
   Eigen::VectorXd tau(a.model.nu);
@@ -374,8 +373,7 @@ TEST(ControlController, CourseHoldTurnsTheHeadingBackToTheCommandedCourse) {
   Controller c(a.model, a.robot, a.lib, cfg);
   RobotState s = standingState();
   c.reset(s);
-  int base = -1;
-  for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
+  const int base = a.model.baseQ();
   ASSERT_GE(base, 0);
   Eigen::VectorXd tau(a.model.nu);
   auto run = [&](int k0, int k1, const Command& cmd) {
@@ -410,8 +408,7 @@ TEST(ControlController, CourseHoldTurnsTheHeadingBackToTheCommandedCourse) {
 // target is met relative to the stance foot, not in the world).
 TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   const auto& a = adam();
-  int base = -1;
-  for (const auto& jm : a.model.joints) if (jm.free) base = jm.q_index;
+  const int base = a.model.baseQ();
   ASSERT_GE(base, 0);
   const dyn::Frame& foot = a.model.site(a.robot.foot(Side::Right).site);
   const dyn::Frame& stance_foot = a.model.site(a.robot.foot(Side::Left).site);

@@ -1,3 +1,5 @@
+// Synthetic gaits from the H-LIP alone (gait_synth.hpp): a development stand-in for HZD
+// gaits, built by IK along the H-LIP orbit; nothing is optimised.
 #include "hzdhlip/control/gait_synth.hpp"
 
 #include <cmath>
@@ -23,8 +25,7 @@ Gait synthesiseGait(const dyn::Model& model, const RobotConfig& robot, double vx
     throw InputError("synthesiseGait: expected period > 0, z0 > 0, step_width >= 0 and nodes >= 2");
   }
   const int n = model.n;
-  int base = -1;
-  for (const auto& jm : model.joints) if (jm.free) base = jm.q_index;
+  const int base = model.baseQ();
   if (base < 0) throw InputError("synthesiseGait: the model has no floating base");
 
   Gait g;

@@ -1,3 +1,5 @@
+// Task-space inverse kinematics (ik.hpp): damped least-squares Newton on the feet, COM,
+// torso and joint tasks, and the same least squares for the rates. Allocation-free.
 #include "hzdhlip/control/ik.hpp"
 
 #include <cmath>
@@ -11,10 +13,7 @@ TaskIk::TaskIk(const dyn::Model& model, const RobotConfig& robot, std::vector<in
     : model_(model), joint_tasks_(std::move(joint_tasks)), weights_(weights), data_(model) {
   n_ = model.n;
   m_ = 12 + static_cast<int>(joint_tasks_.size());
-  base_ = -1;
-  for (const auto& jm : model.joints) {
-    if (jm.free) base_ = jm.q_index;
-  }
+  base_ = model.baseQ();
   if (base_ < 0) throw InputError("TaskIk: the model has no floating base (free joint)");
   for (int j : joint_tasks_) {
     if (j < 0 || j >= n_) {

@@ -87,6 +87,7 @@ Model buildModel(const mjModel* m) {
           throw InputError("model: free joint '" + jname + "' must be the only joint of a body attached to the world");
         }
         const std::string base = nameOf(m, mjOBJ_JOINT, j, "base");
+        model.base = static_cast<int>(model.joints.size());
         model.joints.push_back({j, m->jnt_qposadr[j], dof, dof, true});
         // Three slides along the world axes, then yaw (z), pitch (y), roll (x) hinges.
         const Eigen::Vector3d axes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};

@@ -72,6 +72,10 @@ struct Model {
     bool free;
   };
   std::vector<JointMap> joints;
+  int base = -1;                     // the floating base: index in `joints` of the free joint
+                                     //   (its coordinates: baseQ() .. baseQ() + 5); -1: none
+  const JointMap& baseJoint() const { return joints[base]; }  // needs base >= 0
+  int baseQ() const { return base >= 0 ? joints[base].q_index : -1; }
   std::vector<Frame> body_frames;    // one per MuJoCo body (world: link -1)
   std::vector<Frame> site_frames;    // one per MuJoCo site
 

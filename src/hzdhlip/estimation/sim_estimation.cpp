@@ -1,3 +1,5 @@
+// State estimation in the simulation loop (sim_estimation.hpp): simulated sensors from
+// MuJoCo's truth fused by the StateEstimator, and the estimate's errors.
 #include "hzdhlip/estimation/sim_estimation.hpp"
 
 #include <cmath>
@@ -12,9 +14,7 @@ SimulatedEstimation::SimulatedEstimation(const dyn::Model& model, const mjModel*
     : model_(model), torso_(torso_body), sensors_(spec, model.n, seed), estimator_(model, noiseFor(spec), spec.joint_velocity_cutoff),
       q_true_(model.n), qd_true_(model.n) {
   (void)m;
-  for (const auto& jm : model.joints) {
-    if (jm.free) base_dof_ = jm.dof_adr;
-  }
+  if (model.base >= 0) base_dof_ = model.baseJoint().dof_adr;
 }
 
 void SimulatedEstimation::reset(const mjModel* m, const mjData* d) {

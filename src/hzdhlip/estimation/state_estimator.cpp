@@ -1,3 +1,5 @@
+// The state estimator (state_estimator.hpp): simulated VN-100 / Optitrack / encoder
+// sensors, and the ESKF torso estimate combined with filtered joint states.
 #include "hzdhlip/estimation/state_estimator.hpp"
 
 #include <cmath>
@@ -53,15 +55,8 @@ void SensorSimulator::step(double t, const TorsoTruth& truth, const Eigen::Vecto
 StateEstimator::StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff)
     : model_(model), eskf_(noise, model.gravity), cutoff_(joint_velocity_cutoff),
       q_joint_(Eigen::VectorXd::Zero(model.n)), qd_joint_(Eigen::VectorXd::Zero(model.n)) {
-  bool found = false;
-  for (const auto& jm : model.joints) {
-    if (jm.free) {
-      base_ = jm.q_index;
-      found = true;
-      break;
-    }
-  }
-  if (!found) throw InputError("estimator: the model has no free-floating base; use 'estimator: truth'");
+  base_ = model.baseQ();
+  if (base_ < 0) throw InputError("estimator: the model has no free-floating base; use 'estimator: truth'");
 }
 
 namespace {

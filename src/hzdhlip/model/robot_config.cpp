@@ -82,13 +82,13 @@ Eigen::MatrixXd mirrorMatrix(const dyn::Model& model, const RobotConfig& config)
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
   auto startsWith = [](const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; };
   std::vector<bool> is_base(n, false);
-  for (const auto& jm : model.joints) {
-    if (!jm.free) continue;
+  if (model.base >= 0) {
     // [x y z roll pitch yaw]: y, roll and yaw change sign.
     const double sign[6] = {1, -1, 1, -1, 1, -1};
+    const int b = model.baseQ();
     for (int k = 0; k < 6; ++k) {
-      P(jm.q_index + k, jm.q_index + k) = sign[k];
-      is_base[jm.q_index + k] = true;
+      P(b + k, b + k) = sign[k];
+      is_base[b + k] = true;
     }
   }
   for (int i = 0; i < n; ++i) {
@@ -119,9 +119,7 @@ Eigen::MatrixXd mirrorMatrix(const dyn::Model& model, const RobotConfig& config)
 
 Eigen::VectorXd standingPosture(const dyn::Model& model, const RobotConfig& config) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.n);
-  for (const auto& jm : model.joints) {
-    if (jm.free) q.segment<6>(jm.q_index) = config.standing_base;
-  }
+  if (model.base >= 0) q.segment<6>(model.baseQ()) = config.standing_base;
   for (const auto& [name, value] : config.standing_joints) {
     q[model.coordinate(name)] = value;
   }

@@ -1,3 +1,5 @@
+// The walking start (start.hpp): the robot standing on the floor with its COM above the
+// feet at the gait's height, by task-space IK.
 #include "hzdhlip/sim/start.hpp"
 
 #include <spdlog/spdlog.h>
@@ -10,11 +12,7 @@
 namespace hzdhlip::sim {
 
 void startStanding(const mjModel* m, mjData* d, const dyn::Model& model, const RobotConfig& robot, double z0) {
-  int base_qadr = -1;
-  for (const auto& jm : model.joints) {
-    if (jm.free) base_qadr = jm.qpos_adr;
-  }
-  if (base_qadr < 0) throw InputError("startStanding: the model has no floating base (free joint)");
+  if (model.base < 0) throw InputError("startStanding: the model has no floating base (free joint)");
   const int key = mj_name2id(m, mjOBJ_KEY, "stand");
   if (key >= 0) {
     mj_resetDataKeyframe(m, d, key);
@@ -36,7 +34,7 @@ void startStanding(const mjModel* m, mjData* d, const dyn::Model& model, const R
   }
   {
     const double zmin = std::min(d->site_xpos[3 * foot_site[0] + 2], d->site_xpos[3 * foot_site[1] + 2]);
-    d->qpos[base_qadr + 2] -= zmin;
+    d->qpos[model.baseJoint().qpos_adr + 2] -= zmin;
     mj_forward(m, d);
   }
   // Balanced start: both feet where they stand, on the floor; the COM above their midpoint
@@ -63,11 +61,7 @@ void startStanding(const mjModel* m, mjData* d, const dyn::Model& model, const R
     tg.stance_foot = {pl.x(), pl.y(), 0.0};
     tg.swing_foot = {pr.x(), pr.y(), 0.0};
     tg.com = {0.5 * (pl.x() + pr.x()), 0.5 * (pl.y() + pr.y()), z0};
-    int base_q = 0;
-    for (const auto& jm : model.joints) {
-      if (jm.free) base_q = jm.q_index;
-    }
-    tg.torso_rpy = {0.0, 0.0, q0[base_q + 5]};
+    tg.torso_rpy = {0.0, 0.0, q0[model.baseQ() + 5]};
     for (size_t k = 0; k < joint_tasks.size(); ++k) tg.joints[k] = q0[joint_tasks[k]];
     Eigen::VectorXd q = q0;
     const control::IkResult r = ik.solve(tg, q, 100, 1e-6, 1e-10);

@@ -1,0 +1,97 @@
+// Controller stage: the IK's task targets and rates (ik.hpp), world frame:
+//   stance foot   pinned where it is (rate 0)
+//   swing foot    p_st + R(ψ_h) (p_x, p_y) and p_st,z + swing height (stage_swing_foot.cpp);
+//                 its rate R ṗ + ψ̇_cmd ẑ × R p
+//   COM           x, y where they are (not commanded: underactuated); z = p_st,z + com_z(τ),
+//                 plus the height transition's fade (stage_touchdown.cpp)
+//   torso         roll, pitch + torso_pitch_offset, yaw = ψ_h + yaw(τ) (lateral angles
+//                 mirrored in right stance)
+//   joint tasks   the gait's joint outputs (mirrored in right stance); the hip yaws turn:
+//                 the stance leg keeps its world yaw from touchdown, the swing leg
+//                 pre-rotates by half a step's turn; the arms swing against the torso's
+//                 yaw error (arm_yaw_gain).
+#include "hzdhlip/control/controller_stages.hpp"
+
+namespace hzdhlip::control {
+namespace {
+
+void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState& s) {
+  ControllerData::Tick& k = d.tick;
+  IkTargets& tg = d.targets[k.side];
+  tg.stance_foot = k.p_st;
+  tg.swing_foot.head<2>() = k.p_st.head<2>() + k.R * Eigen::Vector2d(k.sx.p, k.sy.p);
+  tg.swing_foot.z() = k.p_st.z() + k.sz;
+  tg.com.head<2>() = k.com.head<2>();
+  tg.com.z() = k.p_st.z() + d.out(kComZ, k.tc);
+  // Height transition: the COM height moves from the last stance level to the new one.
+  k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.T) : Fade{0, 0};
+  tg.com.z() += k.com_fade.value;
+  d.com_z_ref = tg.com.z();
+  d.have_com_z_ref = true;
+  k.yaw_meas = s.q[m.base + 5];
+  const double yaw_des = d.st.heading + k.mir * d.out(kYaw, k.tc);
+  tg.torso_rpy = {k.mir * d.out(kRoll, k.tc), d.out(kPitch, k.tc) + m.cfg.torso_pitch_offset,
+                  k.yaw_meas + wrapAngle(yaw_des - k.yaw_meas)};
+}
+
+void taskRates(ControllerData& d) {
+  const ControllerData::Tick& k = d.tick;
+  const double T = k.T;
+  IkRates& rt = d.rates[k.side];
+  rt.stance_foot.setZero();
+  const Eigen::Vector2d rel(k.sx.p, k.sy.p);
+  const Eigen::Vector2d rel_d(k.sx.dp_dtau * k.txy_rate / T, k.sy.dp_dtau * k.txy_rate / T);
+  rt.swing_foot.head<2>() = k.R * rel_d + k.cmd.yaw_rate * Eigen::Vector2d(-(k.R * rel).y(), (k.R * rel).x());
+  rt.swing_foot.z() = k.sz_d + k.sw_fade.rate;
+  rt.com.head<2>() = k.com_v.head<2>();
+  rt.com.z() = d.outDot(kComZ, k.tc) / T + k.com_fade.rate;
+  rt.torso_rpy = {k.mir * d.outDot(kRoll, k.tc) / T, d.outDot(kPitch, k.tc) / T,
+                  k.cmd.yaw_rate + k.mir * d.outDot(kYaw, k.tc) / T};
+}
+
+void jointTasks(const ControllerModel& m, ControllerData& d, const RobotState& s) {
+  const ControllerConfig& cfg = m.cfg;
+  const ControllerData::Tick& k = d.tick;
+  const double T = k.T, tau = k.tau, tc = k.tc, yaw_rate = k.cmd.yaw_rate;
+  IkTargets& tg = d.targets[k.side];
+  IkRates& rt = d.rates[k.side];
+  const double yaw_err = wrapAngle(k.yaw_meas - tg.torso_rpy.z());  // torso yaw error [rad]
+  const double yawd_err = s.qd[m.base + 5] - rt.torso_rpy.z();     // and its rate
+  const auto& tasks = m.tasks[k.side];
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    const auto& jt = tasks[i];
+    double v = 0, vd = 0;
+    if (jt.slot >= 0) {
+      const double sg = k.right ? m.joint_outs[jt.slot].sign_right : 1.0;
+      v = sg * d.out(kNumStd + jt.slot, tc);
+      vd = sg * d.outDot(kNumStd + jt.slot, tc) / T;
+    }
+    if (jt.role == 1) {
+      // Stance hip yaw: keep the stance leg's world yaw (blended with the feedback on the
+      // torso's yaw by stance_yaw_feedback).
+      const double kf = cfg.stance_yaw_feedback;
+      v = (1 - kf) * (d.stance_yaw_td - (d.st.heading - d.heading_td)) + kf * (yaw_err + s.q[jt.coord]);
+      vd = (1 - kf) * (-yaw_rate) + kf * (yawd_err + s.qd[jt.coord]);
+    } else if (jt.role == 2) {
+      // Swing hip yaw: the swing leg's world yaw follows the heading, pre-rotated by half a
+      // step's turn, whatever the torso's yaw error.
+      v += tc * yaw_rate * T / 2 - cfg.swing_yaw_feedback * yaw_err;
+      vd += (tau < 1.0 ? yaw_rate / 2 : 0.0) - cfg.swing_yaw_feedback * yawd_err;
+    }
+    // Differential arm swing against the torso's yaw error (reaction torque on the torso).
+    v += jt.arm_sign * cfg.arm_yaw_gain * yaw_err;
+    vd += jt.arm_sign * cfg.arm_yaw_gain * yawd_err;
+    tg.joints[i] = v;
+    rt.joints[i] = vd;
+  }
+}
+
+}  // namespace
+
+void stageTaskTargets(const ControllerModel& m, ControllerData& d, const RobotState& s) {
+  taskPositions(m, d, s);
+  taskRates(d);
+  jointTasks(m, d, s);
+}
+
+}  // namespace hzdhlip::control
