@@ -39,7 +39,7 @@ TEST(Perturb, ErrorsNameTheKey) {
   };
   expectError("{mass_scale: -1}", "mismatch.mass_scale");
   expectError("{mass_scale: abc}", "mismatch.mass_scale");
-  expectError("{gravity: 3}", "unknown key 'gravity'");
+  expectError("{gravity: 3}", "unknown key 'mismatch.gravity'");
   expectError("{actuator_delay: 2}", "mismatch.actuator_delay");
   expectError("{foot_torsional_friction: 0.5}", "mismatch.foot_torsional_friction");
   const RobotConfig robot = loadRobotConfig(defaultRobotConfigPath());

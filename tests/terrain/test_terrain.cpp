@@ -230,7 +230,7 @@ TEST(Terrain, ParseErrorsNameTheKey) {
   };
   expectError("{type: lava}", "terrain.type");
   expectError("{type: rough, max_height: -1}", "terrain.max_height");
-  expectError("{type: rough, angle: 0.1}", "unknown key 'angle'");
+  expectError("{type: rough, angle: 0.1}", "unknown key 'terrain.angle'");
   expectError("{seed: 1}", "missing key 'type'");
   expectError("{type: slope, angle: 2}", "terrain.angle");
   expectError("{type: rough, stacking: 1.5}", "terrain.stacking");

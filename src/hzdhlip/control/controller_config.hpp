@@ -11,6 +11,10 @@
 namespace YAML {
 class Node;
 }
+namespace hzdhlip {
+template <class S>
+class Schema;  // util/schema.hpp
+}
 
 namespace hzdhlip::control {
 
@@ -25,12 +29,12 @@ struct ControllerConfig {
   Eigen::Matrix2d lqr_Q = Eigen::Matrix2d::Identity();
   double lqr_R = 1.0;
   // Per plane (row 0 sagittal, row 1 frontal), the gain's entries are scaled: K ∘ [s_p, s_v].
-  Eigen::Matrix2d gain_scale = Eigen::Matrix2d::Ones();
+  Eigen::Matrix2d gain_scale = (Eigen::Matrix2d() << 1.0, 1.0, 1.15, 0.75).finished();  // frontal: fitted to the lateral push sweep
   double step_width = -1;             // W [m]; < 0: the gait's step_width
   double step_filter_time = 0.01;     // time constant of the step-length low-pass [s]; 0 = off
   double step_x_max = 0.25;           // |ℓ_x| bound [m]
-  double step_y_min = 0.08;           // lateral foot distance bounds: the swing foot lands at
-  double step_y_max = 0.35;           //   least / at most this far to its own side [m]
+  double step_y_min = 0.03;           // lateral foot distance bounds: the swing foot lands at
+  double step_y_max = 0.45;           //   least / at most this far to its own side [m]
   double step_freeze_phase = 1.0;     // the step length is held from this phase τ on (1: never)
   double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
   // The velocity in the H-LIP state z_R: "com" (the COM velocity) or "angular_momentum"
@@ -41,14 +45,14 @@ struct ControllerConfig {
   // step_integral_gain · (actual − nominal pre-impact velocity), the error clipped to ±step_integral_error_max and
   // the offset to ±step_integral_max; ℓ_R gets the offset added. It removes the steady
   // pre-impact velocity bias of the real robot against the H-LIP (0: off).
-  double step_integral_gain = 0.0;    // [m per m/s, per step]
+  double step_integral_gain = 0.1;    // [m per m/s, per step]
   double step_integral_error_max = 0.1;  // [m/s]
   double step_integral_max = 0.03;    // [m]
   // Frontal integral action: at every touchdown the lateral step offset (mirrored between
   // the stances) moves the foot outwards by step_integral_gain_y · (nominal − actual)
   // outward pre-impact COM offset from the stance foot, the error clipped to ±step_integral_error_max_y and the
   // offset to ±step_integral_max_y. It removes a steady width bias of the P2 orbit (0: off).
-  double step_integral_gain_y = 0.0;      // [m per m, per step]
+  double step_integral_gain_y = 0.1;      // [m per m, per step]
   double step_integral_error_max_y = 0.03;  // [m]
   double step_integral_max_y = 0.03;      // [m]
   // --- Timing and touchdown --------------------------------------------------------------
@@ -58,13 +62,13 @@ struct ControllerConfig {
   // estimate of the phase τ at which the swing foot actually lands (updated at every
   // contact touchdown by this fraction of the difference; 0: off, T_S = the gait's period).
   // The swing x/y then end at that phase too (or at swing_xy_end_phase, if earlier).
-  double step_time_adaptation = 0.0;  // filter gain per step, in [0, 1]
+  double step_time_adaptation = 0.3;  // filter gain per step, in [0, 1]
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]
   // --- Outputs ---------------------------------------------------------------------------
   double swing_xy_end_phase = 1.0;    // swing x/y reach the step at this τ (eqs run on τ / this)
   double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
-  double swing_z_end_offset = 0.0;    // added to swing_z in proportion to τ (the value at τ = 1) [m]
+  double swing_z_end_offset = -0.004; // added to swing_z in proportion to τ (the value at τ = 1) [m]
   double swing_z_clearance = 0.0;     // extra swing height 16 τ² (1 − τ)² · this (peak at τ = ½) [m]
   double swing_z_descent_speed = 0.0; // after τ = 1 without touchdown the swing foot keeps going
                                       //   down at this speed (a step down) [m/s]
@@ -90,7 +94,7 @@ struct ControllerConfig {
                                       //   yaw and servos the torso yaw to the heading
   double swing_yaw_feedback = 0.0;    // 0: swing hip yaw relative to the torso; 1: the swing
                                       //   leg's world yaw follows the heading
-  double arm_yaw_gain = 0.0;          // differential arm swing against the torso yaw error:
+  double arm_yaw_gain = 3.0;          // differential arm swing against the torso yaw error:
                                       //   left/right `arm_yaw_joint` target ± gain · yaw error [rad/rad]
   std::string arm_yaw_joint = "shoulder_pitch";
   // --- Inverse kinematics ----------------------------------------------------------------
@@ -101,19 +105,21 @@ struct ControllerConfig {
   // the foot reaches its world target from the measured base pose and stance leg, and its
   // world velocity target from the measured base velocity): a torso tilted by a push then
   // does not carry the swing foot off its path.
-  std::string swing_leg_ik = "whole_body";
+  std::string swing_leg_ik = "measured_base";
   // Per axis of the heading frame (x, y, z): 1 puts the swing foot on its planned target from
   // the measured base, 0 where the whole-body targets would put it (following the torso).
   Eigen::Vector3d swing_leg_measured_axes{1.0, 1.0, 1.0};
-  double swing_leg_yaw_deadband = 0.0;  // [rad]: only the yaw error beyond it is followed;
-  double swing_leg_yaw_turn_rate = 1e9;  // [rad/s]: the deadband shrinks as deadband / (1 + |ψ̇_cmd| / this)
-  double swing_leg_yaw_follow = 0.0;  // the swing target turned about the stance foot by this
+  double swing_leg_yaw_deadband = 0.2;  // [rad]: only the yaw error beyond it is followed;
+  double swing_leg_yaw_turn_rate = 0.02;  // [rad/s]: the deadband shrinks as deadband / (1 + |ψ̇_cmd| / this)
+  double swing_leg_yaw_follow = 1.0;  // the swing target turned about the stance foot by this
                                       //   fraction of the torso's yaw error (measured_* modes)
   // --- Joint PD + feedforward ------------------------------------------------------------
   // Gains by joint-name suffix (the part after left_/right_), separately for the stance
   // and the swing leg where that matters; joints not listed use `default_gain`.
-  std::map<std::string, JointGain> stance_gains;
-  std::map<std::string, JointGain> swing_gains;
+  std::map<std::string, JointGain> stance_gains{
+      {"hip_yaw", {60, 1.5}}, {"hip_roll", {400, 6}}, {"hip_pitch", {400, 6}}, {"knee_pitch", {400, 6}}};
+  std::map<std::string, JointGain> swing_gains{
+      {"hip_yaw", {60, 1.5}}, {"hip_roll", {150, 3}}, {"hip_pitch", {150, 3}}, {"knee_pitch", {150, 3}}};
   JointGain default_gain{40.0, 1.0};
   bool gravity_compensation = true;   // add G(q) with the stance foot carrying the weight
   double torque_limit = -1;           // [N m]; < 0: the model's actuator bounds
@@ -130,8 +136,12 @@ struct ControllerConfig {
   void validate() const;
 };
 
-// The built-in defaults, tuned for ADAM (identical to data/control/adam.yaml).
+// The defaults: the struct's own initialisers, tuned for ADAM (data/control/adam.yaml holds
+// only what differs from them).
 ControllerConfig defaultControllerConfig();
+
+// The controller settings' keys (docs/controller.md's table is checked against it).
+const Schema<ControllerConfig>& controllerSchema();
 
 // Reads a YAML file; unknown keys and bad values are InputErrors naming the file and key.
 // Keys that are absent keep their defaultControllerConfig() value.

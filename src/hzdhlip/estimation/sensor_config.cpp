@@ -1,51 +1,76 @@
+// The `sensors:` block of a scenario: its schema and reader, and the filter noise matched to
+// the sensors.
 #include "hzdhlip/estimation/sensor_config.hpp"
 
 #include <cmath>
-#include <map>
 
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::est {
 
+namespace {
+
+using yaml::Range;
+using yaml::Where;
+
+const char* const kWhyLatency = "the sensors' delay queue holds latency times rate samples";
+const char* const kWhyRate = "a filter update per sample: rates far above the 1 kHz physics only cost time";
+const char* const kWhyNoise = "noise this large is no longer a sensor";
+
+Schema<SensorSpec>::Reader vector3(Eigen::Vector3d SensorSpec::*f, double bound) {
+  return [f, bound](SensorSpec& s, const YAML::Node& n, const Where& at) {
+    const auto v = yaml::numbers(n, at, 3, Range::between(-bound, bound));
+    s.*f = Eigen::Vector3d(v[0], v[1], v[2]);
+  };
+}
+
+Schema<SensorSpec>::Reader windows(std::vector<std::array<double, 2>> SensorSpec::*f) {
+  return [f](SensorSpec& s, const YAML::Node& n, const Where& at) {
+    if (!n.IsSequence()) at.fail("expected a list of windows [t0, t1], got " + yaml::shown(n));
+    (s.*f).clear();
+    for (size_t i = 0; i < n.size(); ++i) {
+      const auto v = yaml::numbers(n[i], at[i], 2, Range::atLeast(0));
+      if (!(v[0] <= v[1])) at[i].fail("expected a window [t0, t1] with t0 <= t1, got " + yaml::shown(n[i]));
+      (s.*f).push_back({v[0], v[1]});
+    }
+  };
+}
+
+}  // namespace
+
+const Schema<SensorSpec>& sensorSchema() {
+  static const Schema<SensorSpec> s = [] {
+    Schema<SensorSpec> c("sensors");
+    c.number("imu_rate", &SensorSpec::imu_rate, Range::atLeast(50, 10000, kWhyRate), "Hz", "IMU sample rate");
+    c.number("accel_noise_density", &SensorSpec::accel_noise_density, Range::between(0, 1, kWhyNoise), "m/s²/√Hz",
+             "accelerometer white noise");
+    c.number("gyro_noise_density", &SensorSpec::gyro_noise_density, Range::between(0, 1, kWhyNoise), "rad/s/√Hz",
+             "gyroscope white noise");
+    c.custom("accel_bias", "[3 numbers]", "[-10, 10] each", "m/s²", "constant accelerometer bias (torso frame)",
+             vector3(&SensorSpec::accel_bias, 10));
+    c.custom("gyro_bias", "[3 numbers]", "[-1, 1] each", "rad/s", "constant gyroscope bias (torso frame)",
+             vector3(&SensorSpec::gyro_bias, 1));
+    c.number("orientation_noise", &SensorSpec::orientation_noise, Range::between(0, 1, kWhyNoise), "rad",
+             "std of the IMU's attitude solution");
+    c.number("imu_latency", &SensorSpec::imu_latency, Range::between(0, 1, kWhyLatency), "s", "IMU delay");
+    c.number("mocap_rate", &SensorSpec::mocap_rate, Range::above(0, 10000, kWhyRate), "Hz", "motion-capture rate");
+    c.number("mocap_noise", &SensorSpec::mocap_noise, Range::between(0, 1, kWhyNoise), "m", "motion-capture position std");
+    c.number("mocap_latency", &SensorSpec::mocap_latency, Range::between(0, 1, kWhyLatency), "s", "motion-capture delay");
+    c.number("encoder_noise", &SensorSpec::encoder_noise, Range::between(0, 1, kWhyNoise), "rad", "joint angle std");
+    c.number("joint_velocity_cutoff", &SensorSpec::joint_velocity_cutoff, Range::above(0, 10000, kWhyRate), "Hz",
+             "cut-off of the joint-velocity low-pass (encoder differences)");
+    c.custom("imu_dropouts", "list", "windows [t0, t1], t0 <= t1", "s", "windows [t0, t1) without IMU samples",
+             windows(&SensorSpec::imu_dropouts));
+    c.custom("mocap_dropouts", "list", "windows [t0, t1], t0 <= t1", "s", "windows [t0, t1) without motion capture",
+             windows(&SensorSpec::mocap_dropouts));
+    return c;
+  }();
+  return s;
+}
+
 SensorSpec parseSensorSpec(const YAML::Node& node, const std::string& where) {
   SensorSpec s;
-  if (!node || node.IsNull()) return s;
-  const std::string w = where + ": sensors";
-  if (!node.IsMap()) throw InputError(w + ": expected a mapping");
-  std::map<std::string, double*> scalars{
-      {"imu_rate", &s.imu_rate}, {"accel_noise_density", &s.accel_noise_density},
-      {"gyro_noise_density", &s.gyro_noise_density}, {"orientation_noise", &s.orientation_noise},
-      {"imu_latency", &s.imu_latency}, {"mocap_rate", &s.mocap_rate}, {"mocap_noise", &s.mocap_noise},
-      {"mocap_latency", &s.mocap_latency}, {"encoder_noise", &s.encoder_noise},
-      {"joint_velocity_cutoff", &s.joint_velocity_cutoff}};
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    try {
-      if (auto it = scalars.find(key); it != scalars.end()) {
-        const double v = kv.second.as<double>();
-        if (!std::isfinite(v) || v < 0) throw InputError(w + "." + key + ": expected a number >= 0");
-        *it->second = v;
-      } else if (key == "accel_bias" || key == "gyro_bias") {
-        const auto v = kv.second.as<std::vector<double>>();
-        if (v.size() != 3) throw InputError(w + "." + key + ": expected 3 numbers");
-        (key == "accel_bias" ? s.accel_bias : s.gyro_bias) = Eigen::Vector3d(v[0], v[1], v[2]);
-      } else if (key == "imu_dropouts" || key == "mocap_dropouts") {
-        auto& out = key == "imu_dropouts" ? s.imu_dropouts : s.mocap_dropouts;
-        for (const auto& win : kv.second) {
-          const auto v = win.as<std::vector<double>>();
-          if (v.size() != 2 || !(v[0] <= v[1])) throw InputError(w + "." + key + ": expected windows [t0, t1] with t0 <= t1");
-          out.push_back({v[0], v[1]});
-        }
-      } else {
-        throw InputError(w + ": unknown key '" + key + "'");
-      }
-    } catch (const YAML::Exception& e) {
-      throw InputError(w + "." + key + ": " + e.what());
-    }
-  }
-  if (s.imu_rate < 50) throw InputError(w + ".imu_rate: expected at least 50 Hz");
-  if (s.mocap_rate <= 0) throw InputError(w + ".mocap_rate: expected a positive rate");
-  if (s.joint_velocity_cutoff <= 0) throw InputError(w + ".joint_velocity_cutoff: expected a positive frequency");
+  sensorSchema().read(node, s, Where{where, "sensors"});
   return s;
 }
 

@@ -23,10 +23,14 @@
 #include <string>
 
 #include "hzdhlip/estimation/state_estimator.hpp"
+#include "hzdhlip/util/schema.hpp"
 
 namespace hzdhlip::est {
 
+// Reads a `sensors:` mapping of the file `where` (null: the defaults); errors name the key.
 SensorSpec parseSensorSpec(const YAML::Node& node, const std::string& where);
+// Its keys (docs/scenario-format.md's table is checked against it).
+const Schema<SensorSpec>& sensorSchema();
 
 // Filter noise matched to the sensors (the filter knows the sensors' data sheet).
 EskfNoise noiseFor(const SensorSpec& spec);

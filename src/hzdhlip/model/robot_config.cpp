@@ -1,9 +1,10 @@
+// The robot file (docs/robot-config.md): its schema and reader, the left/right mirror and
+// the standing posture.
 #include "hzdhlip/model/robot_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
-#include <set>
+
+#include "hzdhlip/util/schema.hpp"
 
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
@@ -11,66 +12,74 @@
 namespace hzdhlip {
 namespace {
 
-void checkKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where) {
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    if (!allowed.count(key)) throw InputError(where + ": unknown key '" + key + "'");
-  }
+using yaml::Where;
+using R = RobotConfig;
+
+// A path in the file, resolved against the file's folder.
+Schema<R>::Reader path(std::filesystem::path R::*f) {
+  return [f](R& c, const YAML::Node& n, const Where& at) {
+    c.*f = std::filesystem::path(at.file).parent_path() / yaml::string(n, at);
+  };
+}
+
+Schema<R>::Reader footName(int side, std::string FootConfig::*f) {
+  return [side, f](R& c, const YAML::Node& n, const Where& at) { c.feet[side].*f = yaml::string(n, at); };
 }
 
 }  // namespace
+
+const Schema<RobotConfig>& robotSchema() {
+  static const Schema<R> s = [] {
+    Schema<R> c("robot");
+    c.custom("model", "path", "", "", "the MuJoCo scene, relative to this file (required)", path(&R::model));
+    c.custom("library", "path", "", "", "default gait library (absent: the bundled ADAM one)", path(&R::library));
+    c.custom("controller", "path", "", "", "default controller settings (absent: data/control/adam.yaml)",
+             path(&R::controller));
+    c.text("torso_body", &R::torso_body, {}, "the torso body (pushes, fall detection, estimator)");
+    for (Side side : {Side::Left, Side::Right}) {
+      const std::string k = std::string("feet.") + sideName(side);
+      const int i = static_cast<int>(side);
+      c.custom(k + ".site", "string", "", "", std::string("site at the ") + sideName(side) + " foot's contact point (required)",
+               footName(i, &FootConfig::site));
+      c.custom(k + ".geom", "string", "", "", "its contact geom (touchdown and fall detection; required)",
+               footName(i, &FootConfig::geom));
+    }
+    c.text("mirror.left_prefix", &R::left_prefix, {}, "names of left coordinates start with this");
+    c.text("mirror.right_prefix", &R::right_prefix, {}, "... right ones with this");
+    c.custom("mirror.negate", "list", "joint suffixes", "", "suffixes whose coordinates change sign when mirrored",
+             [](R& x, const YAML::Node& n, const Where& at) {
+               if (!n.IsSequence()) at.fail("expected a list of joint suffixes, got " + yaml::shown(n));
+               x.negate.clear();
+               for (size_t i = 0; i < n.size(); ++i) x.negate.push_back(yaml::string(n[i], at[i]));
+             });
+    c.custom("standing.base", "[6 numbers]", "", "m, rad", "standing base pose [x y z roll pitch yaw]",
+             [](R& x, const YAML::Node& n, const Where& at) {
+               const auto b = yaml::numbers(n, at, 6);
+               for (int i = 0; i < 6; ++i) x.standing_base[i] = b[i];
+             });
+    c.custom("standing.joints", "mapping", "name: angle", "rad", "standing joint angles (others 0)",
+             [](R& x, const YAML::Node& n, const Where& at) {
+               if (!n.IsMap()) at.fail("expected a mapping joint: angle, got " + yaml::shown(n));
+               for (const auto& kv : n) x.standing_joints[kv.first.Scalar()] = yaml::number(kv.second, at / kv.first.Scalar());
+             });
+    return c;
+  }();
+  return s;
+}
 
 RobotConfig loadRobotConfig(const std::filesystem::path& file) {
   RobotConfig c;
   c.file = file;
   const std::string f = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(f);
-  } catch (const YAML::BadFile&) {
-    throw InputError(f + ": cannot open robot file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(f + ": " + e.what());
-  }
-  try {
-    if (!root.IsMap()) throw InputError(f + ": expected a mapping at the top level");
-    checkKeys(root, {"model", "torso_body", "feet", "mirror", "standing", "library", "controller"}, f);
-    if (!root["model"]) throw InputError(f + ": missing key 'model'");
-    c.model = file.parent_path() / root["model"].as<std::string>();
-    if (root["library"]) c.library = file.parent_path() / root["library"].as<std::string>();
-    if (root["controller"]) c.controller = file.parent_path() / root["controller"].as<std::string>();
-    if (root["torso_body"]) c.torso_body = root["torso_body"].as<std::string>();
-    if (!root["feet"]) throw InputError(f + ": missing key 'feet'");
-    checkKeys(root["feet"], {"left", "right"}, f + ": feet");
-    for (Side s : {Side::Left, Side::Right}) {
-      const auto node = root["feet"][sideName(s)];
-      if (!node) throw InputError(f + ": missing key 'feet." + sideName(s) + "'");
-      checkKeys(node, {"site", "geom"}, f + ": feet." + sideName(s));
-      if (!node["site"] || !node["geom"]) {
-        throw InputError(f + ": feet." + sideName(s) + " needs 'site' and 'geom'");
-      }
-      c.feet[static_cast<int>(s)] = {node["site"].as<std::string>(), node["geom"].as<std::string>()};
+  const YAML::Node root = yaml::loadFile(file);
+  if (!root.IsMap()) throw InputError(f + ": expected a mapping at the top level, got " + yaml::shown(root));
+  robotSchema().read(root, c, Where{f, ""});
+  if (!root["model"]) throw InputError(f + ": missing key 'model'");
+  for (Side s : {Side::Left, Side::Right}) {
+    const FootConfig& foot = c.foot(s);
+    if (foot.site.empty() || foot.geom.empty()) {
+      throw InputError(f + ": missing key 'feet." + sideName(s) + "." + (foot.site.empty() ? "site" : "geom") + "'");
     }
-    if (const auto m = root["mirror"]) {
-      checkKeys(m, {"left_prefix", "right_prefix", "negate"}, f + ": mirror");
-      if (m["left_prefix"]) c.left_prefix = m["left_prefix"].as<std::string>();
-      if (m["right_prefix"]) c.right_prefix = m["right_prefix"].as<std::string>();
-      if (m["negate"]) c.negate = m["negate"].as<std::vector<std::string>>();
-    }
-    if (const auto s = root["standing"]) {
-      checkKeys(s, {"base", "joints"}, f + ": standing");
-      if (s["base"]) {
-        const auto b = s["base"].as<std::vector<double>>();
-        if (b.size() != 6) {
-          throw InputError(f + ": key 'standing.base': expected 6 numbers [x y z roll pitch yaw], got " +
-                           std::to_string(b.size()));
-        }
-        for (int i = 0; i < 6; ++i) c.standing_base[i] = b[i];
-      }
-      if (s["joints"]) c.standing_joints = s["joints"].as<std::map<std::string, double>>();
-    }
-  } catch (const YAML::Exception& e) {
-    throw InputError(f + ": " + e.what());
   }
   return c;
 }

@@ -13,6 +13,9 @@
 
 namespace hzdhlip {
 
+template <class S>
+class Schema;  // util/schema.hpp
+
 enum class Side { Left = 0, Right = 1 };
 inline Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
 inline const char* sideName(Side s) { return s == Side::Left ? "left" : "right"; }
@@ -44,6 +47,8 @@ struct RobotConfig {
 
 // Reads and validates a robot file; errors name the file and the key.
 RobotConfig loadRobotConfig(const std::filesystem::path& file);
+// Its keys (docs/robot-config.md's table is checked against it).
+const Schema<RobotConfig>& robotSchema();
 
 // The bundled ADAM's robot file.
 std::filesystem::path defaultRobotConfigPath();

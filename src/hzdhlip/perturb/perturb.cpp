@@ -1,51 +1,44 @@
+// Model mismatch and faults of the simulated robot: the `mismatch:` schema and reader, its
+// application to the MuJoCo model, and the actuator delay line.
 #include "hzdhlip/perturb/perturb.hpp"
 
 #include <cmath>
-#include <set>
 #include <tuple>
 
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip {
 
+const Schema<ModelMismatch>& mismatchSchema() {
+  using yaml::Range;
+  static const Schema<ModelMismatch> s = [] {
+    Schema<ModelMismatch> c("mismatch");
+    c.number("mass_scale", &ModelMismatch::mass_scale, Range::between(0.1, 10), "", "every link's mass and inertia");
+    c.custom("link_mass_scale", "mapping", "body: [0.1, 10]", "", "per body, multiplies mass_scale",
+             [](ModelMismatch& m, const YAML::Node& n, const yaml::Where& at) {
+               if (!n.IsMap()) at.fail("expected {body: scale, ...}, got " + yaml::shown(n));
+               for (const auto& kv : n) {
+                 const std::string body = kv.first.Scalar();
+                 m.link_mass_scale[body] = yaml::number(kv.second, at / body, Range::between(0.1, 10));
+               }
+             });
+    c.number("foot_friction", &ModelMismatch::foot_friction, Range::between(0, 5), "",
+             "sliding friction of the foot contact geoms (absent: the model's)");
+    c.number("foot_torsional_friction", &ModelMismatch::foot_torsional_friction, Range::between(0, 0.1), "m",
+             "their torsional friction: yaw torque limit / normal force (absent: the model's)");
+    c.number("torque_scale", &ModelMismatch::torque_scale, Range::between(0.05, 2), "",
+             "actuator torque bounds, fraction of nominal");
+    c.number("actuator_delay", &ModelMismatch::actuator_delay,
+             Range::between(0, 0.5, "the delay line holds delay / timestep commands"), "s",
+             "transport delay of the torque commands");
+    return c;
+  }();
+  return s;
+}
+
 ModelMismatch parseMismatch(const YAML::Node& node, const std::string& where) {
   ModelMismatch mm;
-  if (!node || node.IsNull()) return mm;
-  const std::string w = where + ": mismatch";
-  auto number = [&](const YAML::Node& n, const std::string& key, double lo, double hi) {
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(w + "." + key + ": expected a number, got '" + n.as<std::string>("?") + "'");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      throw InputError(w + "." + key + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                       "], got " + n.as<std::string>());
-    }
-    return v;
-  };
-  if (!node.IsMap()) throw InputError(w + ": expected a mapping");
-  const std::set<std::string> keys{"mass_scale",   "link_mass_scale", "foot_friction", "foot_torsional_friction",
-                                   "torque_scale", "actuator_delay"};
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    if (!keys.count(key)) throw InputError(w + ": unknown key '" + key + "'");
-  }
-  if (node["mass_scale"]) mm.mass_scale = number(node["mass_scale"], "mass_scale", 0.1, 10);
-  if (node["link_mass_scale"]) {
-    if (!node["link_mass_scale"].IsMap()) throw InputError(w + ".link_mass_scale: expected {body: scale, ...}");
-    for (const auto& kv : node["link_mass_scale"]) {
-      const auto body = kv.first.as<std::string>();
-      mm.link_mass_scale[body] = number(kv.second, "link_mass_scale." + body, 0.1, 10);
-    }
-  }
-  if (node["foot_friction"]) mm.foot_friction = number(node["foot_friction"], "foot_friction", 0.0, 5.0);
-  if (node["foot_torsional_friction"]) {
-    mm.foot_torsional_friction = number(node["foot_torsional_friction"], "foot_torsional_friction", 0.0, 0.1);
-  }
-  if (node["torque_scale"]) mm.torque_scale = number(node["torque_scale"], "torque_scale", 0.05, 2.0);
-  if (node["actuator_delay"]) mm.actuator_delay = number(node["actuator_delay"], "actuator_delay", 0.0, 0.5);
+  mismatchSchema().read(node, mm, yaml::Where{where, "mismatch"});
   return mm;
 }
 

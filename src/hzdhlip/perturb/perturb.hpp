@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "hzdhlip/model/robot_config.hpp"
+#include "hzdhlip/util/schema.hpp"
 
 namespace hzdhlip {
 
@@ -40,6 +41,8 @@ struct ModelMismatch {
 
 // Parses the `mismatch:` mapping; errors name `where` and the key.
 ModelMismatch parseMismatch(const YAML::Node& node, const std::string& where);
+// Its keys (docs/scenario-format.md's table is checked against it).
+const Schema<ModelMismatch>& mismatchSchema();
 
 // Applies masses, inertias, friction and torque bounds to the simulation model. Throws
 // InputError for a body or geom name that the model does not have.

@@ -1,9 +1,8 @@
+// The scenario file format (docs/scenario-format.md): its schema, one entry per key, and
+// the reader; the command table's interpolation.
 #include "hzdhlip/sim/scenario.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <sstream>
 
 #include "hzdhlip/control/controller_config.hpp"
 #include "hzdhlip/estimation/sensor_config.hpp"
@@ -13,39 +12,115 @@
 namespace hzdhlip::sim {
 namespace {
 
-struct Reader {
-  std::string file;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(file + ": key '" + key + "': " + what);
-  }
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(key, "expected a number");
-    double x;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + n.Scalar() + "'");
+using yaml::Range;
+using yaml::Where;
+
+// Upper bounds that keep a run finite, with their reasons.
+constexpr double kMaxDuration = 3600.0;  // [s]
+const char* const kWhyDuration = "an hour of simulated time takes about an hour to compute; split longer runs";
+
+// `command:` rows [t, vx, vy, yaw_rate], times increasing.
+void readCommand(Scenario& s, const YAML::Node& v, const Where& at) {
+  if (!v.IsSequence() || v.size() == 0) at.fail("expected a list of [t, vx, vy, yaw_rate] rows, got " + yaml::shown(v));
+  s.command.clear();
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Where w = at[i];
+    if (!v[i].IsSequence() || v[i].size() != 4) w.fail("expected [t, vx, vy, yaw_rate], got " + yaml::shown(v[i]));
+    CommandRow row{yaml::number(v[i][0], w, Range::atLeast(0)), yaml::number(v[i][1], w), yaml::number(v[i][2], w),
+                   yaml::number(v[i][3], w)};
+    if (!s.command.empty() && !(row.t > s.command.back().t)) {
+      w.fail("expected times in increasing order, got " + v[i][0].Scalar() + " after " +
+             yaml::formatNumber(s.command.back().t));
     }
-    if (!std::isfinite(x)) fail(key, "expected a finite number, got '" + n.Scalar() + "'");
-    return x;
+    s.command.push_back(row);
   }
-  double positive(const YAML::Node& n, const std::string& key) const {
-    const double x = number(n, key);
-    if (!(x > 0)) fail(key, "expected a positive number, got " + n.Scalar());
-    return x;
+}
+
+void readPushes(Scenario& s, const YAML::Node& v, const Where& at) {
+  if (!v.IsSequence()) at.fail("expected a list of {t, force, duration}, got " + yaml::shown(v));
+  s.pushes.clear();
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].IsMap()) at[i].fail("expected {t, force: [fx, fy, fz], duration}, got " + yaml::shown(v[i]));
+    if (!v[i]["t"] || !v[i]["force"] || !v[i]["duration"]) at[i].fail("expected the keys t, force and duration");
+    Push p;
+    pushSchema().read(v[i], p, at[i]);
+    s.pushes.push_back(p);
   }
-  double nonNegative(const YAML::Node& n, const std::string& key) const {
-    const double x = number(n, key);
-    if (x < 0) fail(key, "expected a number >= 0, got " + n.Scalar());
-    return x;
-  }
-  std::string string(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(key, "expected a string");
-    return n.Scalar();
-  }
-};
+}
+
+const Schema<Scenario>& pushRecoverySchema() {
+  static const Schema<Scenario> s = [] {
+    Schema<Scenario> r("push_recovery");
+    r.number("p", &Scenario::push_recovery_p, Range::above(0), "m", "recovered: |pre-impact H-LIP position error| below this");
+    r.number("v", &Scenario::push_recovery_v, Range::above(0), "m/s", "... and the velocity error below this, both planes");
+    return r;
+  }();
+  return s;
+}
 
 }  // namespace
+
+const Schema<Push>& pushSchema() {
+  static const Schema<Push> s = [] {
+    Schema<Push> p("push");
+    p.number("t", &Push::t, Range::atLeast(0), "s", "start time");
+    p.number("duration", &Push::duration, Range::above(0), "s", "how long the force acts");
+    p.custom("force", "[3 numbers]", "any", "N", "force on the body, world frame",
+             [](Push& x, const YAML::Node& n, const Where& at) {
+               const auto f = yaml::numbers(n, at, 3);
+               x.force = {f[0], f[1], f[2]};
+             });
+    p.text("body", &Push::body, {}, "MuJoCo body pushed; absent: the robot file's torso");
+    return p;
+  }();
+  return s;
+}
+
+const Schema<Scenario>& scenarioSchema() {
+  static const Schema<Scenario> s = [] {
+    Schema<Scenario> c("scenario");
+    c.number("duration", &Scenario::duration, Range::above(0, kMaxDuration, kWhyDuration), "s",
+             "simulated time (required)");
+    c.custom("command", "list", "rows [t, vx, vy, yaw_rate]", "s, m/s, m/s, rad/s",
+             "velocity command, piecewise linear in t, held before the first and after the last row", readCommand);
+    c.custom("pushes", "list", "{t, force, duration, body}", "s, N, s", "external forces (the push table)", readPushes);
+    c.custom("terrain", "mapping", "docs: Terrain", "", "the ground (terrain.hpp); absent: flat",
+             [](Scenario& x, const YAML::Node& n, const Where& at) {
+               x.terrain_spec = parseTerrain(n, at.file);
+               x.terrain = terrainTypeName(x.terrain_spec.type);
+             });
+    c.text("estimator", &Scenario::estimator, {"truth", "kalman"},
+           "the state the controller gets: the true one, or simulated sensors + ESKF");
+    c.custom("sensors", "mapping", "docs: Sensors", "", "the simulated sensors (estimator: kalman)",
+             [](Scenario& x, const YAML::Node& n, const Where& at) { x.sensors = est::parseSensorSpec(n, at.file); });
+    c.custom("mismatch", "mapping", "docs: Model mismatch", "", "changes to the simulated robot only",
+             [](Scenario& x, const YAML::Node& n, const Where& at) { x.mismatch = parseMismatch(n, at.file); });
+    c.custom("controller", "mapping", "docs/controller.md", "", "controller settings over the loaded ones",
+             [](Scenario& x, const YAML::Node& n, const Where& at) {
+               if (!n.IsMap()) at.fail("expected a mapping of controller settings (docs/controller.md), got " + yaml::shown(n));
+               // Checked here against the defaults, so a bad key fails before any simulation.
+               control::applyControllerConfig(n, control::defaultControllerConfig(), at.file + ": controller");
+               x.controller_overrides = n;
+             });
+    c.integer("seed", &Scenario::seed, Range::between(0, 4294967295.0, "the terrain generator's seed is 32-bit"), "",
+              "sensor noise; the rough terrain's seed defaults to it");
+    c.number("control_rate", &Scenario::control_rate, Range::above(0, 100000, "a divisor of the physics rate"), "Hz",
+             "controller ticks per second (zero-order hold between them)");
+    c.text("start", &Scenario::start, {"standing"}, "initial posture: the robot file's standing pose, feet on the floor");
+    c.number("fall_height", &Scenario::fall_height,
+             Range::between(0, 2, "above the standing torso every run is a fall at t = 0"), "m",
+             "the robot fell when the torso origin is below this");
+    c.number("metrics_start", &Scenario::metrics_start, Range::between(0, kMaxDuration), "s",
+             "the velocity RMSEs from this time on");
+    c.custom("push_recovery", "mapping", "{p, v}", "m, m/s", "push recovery thresholds on the pre-impact H-LIP error",
+             [](Scenario& x, const YAML::Node& n, const Where& at) {
+               if (!n.IsMap()) at.fail("expected {p: M, v: M_PER_S}, got " + yaml::shown(n));
+               pushRecoverySchema().read(n, x, at);
+             });
+    return c;
+  }();
+  return s;
+}
 
 control::Command Scenario::commandAt(double t) const {
   control::Command c;
@@ -73,119 +148,21 @@ control::Command Scenario::commandAt(double t) const {
 }
 
 Scenario parseScenario(const std::string& text, const std::string& name) {
-  const Reader r{name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name + ": " + e.what());
-  }
+  return readScenario(yaml::parse(text, name), name);
+}
+
+Scenario readScenario(const YAML::Node& root, const std::string& name) {
   Scenario s;
   s.name = name;
-  if (root.IsNull()) throw InputError(name + ": empty scenario (expected at least 'duration')");
-  if (!root.IsMap()) throw InputError(name + ": expected a mapping at the top level");
-  bool have_duration = false, terrain_seed_given = false;
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    const YAML::Node v = kv.second;
-    if (k == "duration") {
-      s.duration = r.positive(v, k);
-      have_duration = true;
-    } else if (k == "command") {
-      if (!v.IsSequence() || v.size() == 0) r.fail(k, "expected a list of [t, vx, vy, yaw_rate] rows");
-      for (size_t i = 0; i < v.size(); ++i) {
-        const std::string key = k + "[" + std::to_string(i) + "]";
-        if (!v[i].IsSequence() || v[i].size() != 4) r.fail(key, "expected [t, vx, vy, yaw_rate]");
-        CommandRow row{r.nonNegative(v[i][0], key), r.number(v[i][1], key), r.number(v[i][2], key),
-                       r.number(v[i][3], key)};
-        if (!s.command.empty() && !(row.t > s.command.back().t)) {
-          r.fail(key, "expected times in increasing order, got " + v[i][0].Scalar() + " after " +
-                          std::to_string(s.command.back().t));
-        }
-        s.command.push_back(row);
-      }
-    } else if (k == "pushes") {
-      if (!v.IsSequence()) r.fail(k, "expected a list of {t, force, duration}");
-      for (size_t i = 0; i < v.size(); ++i) {
-        const std::string key = k + "[" + std::to_string(i) + "]";
-        if (!v[i].IsMap()) r.fail(key, "expected {t, force: [fx, fy, fz], duration}");
-        Push p;
-        bool has_t = false, has_f = false, has_d = false;
-        for (const auto& e : v[i]) {
-          const std::string pk = e.first.as<std::string>();
-          const std::string kk = key + "." + pk;
-          if (pk == "t") {
-            p.t = r.nonNegative(e.second, kk);
-            has_t = true;
-          } else if (pk == "duration") {
-            p.duration = r.positive(e.second, kk);
-            has_d = true;
-          } else if (pk == "force") {
-            if (!e.second.IsSequence() || e.second.size() != 3) r.fail(kk, "expected [fx, fy, fz] in N");
-            for (int j = 0; j < 3; ++j) p.force[j] = r.number(e.second[j], kk);
-            has_f = true;
-          } else if (pk == "body") {
-            p.body = r.string(e.second, kk);
-          } else {
-            throw InputError(name + ": unknown key '" + kk + "'");
-          }
-        }
-        if (!has_t || !has_f || !has_d) r.fail(key, "expected the keys t, force and duration");
-        s.pushes.push_back(p);
-      }
-    } else if (k == "terrain") {
-      s.terrain_spec = parseTerrain(v, name);
-      s.terrain = terrainTypeName(s.terrain_spec.type);
-      terrain_seed_given = v.IsMap() && v["seed"];
-    } else if (k == "estimator") {
-      s.estimator = r.string(v, k);
-      if (s.estimator != "truth" && s.estimator != "kalman") {
-        r.fail(k, "expected 'truth' or 'kalman', got '" + s.estimator + "'");
-      }
-    } else if (k == "sensors") {
-      s.sensors = est::parseSensorSpec(v, name);
-    } else if (k == "mismatch") {
-      s.mismatch = parseMismatch(v, name);
-    } else if (k == "controller") {
-      if (!v.IsMap()) r.fail(k, "expected a mapping of controller settings (docs/controller.md)");
-      // Checked here against the defaults, so a bad key fails before any simulation.
-      control::applyControllerConfig(v, control::defaultControllerConfig(), name + ": controller");
-      YAML::Emitter out;
-      out << v;
-      s.controller_overrides = out.c_str();
-    } else if (k == "seed") {
-      const double x = r.nonNegative(v, k);
-      if (x != std::floor(x)) r.fail(k, "expected a non-negative integer, got " + v.Scalar());
-      s.seed = static_cast<std::uint64_t>(x);
-    } else if (k == "control_rate") {
-      s.control_rate = r.positive(v, k);
-    } else if (k == "start") {
-      s.start = r.string(v, k);
-      if (s.start != "standing") r.fail(k, "expected 'standing', got '" + s.start + "'");
-    } else if (k == "fall_height") {
-      s.fall_height = r.nonNegative(v, k);
-    } else if (k == "metrics_start") {
-      s.metrics_start = r.nonNegative(v, k);
-    } else if (k == "push_recovery") {
-      if (!v.IsMap()) r.fail(k, "expected {p: M, v: M_PER_S}");
-      for (const auto& e : v) {
-        const std::string pk = e.first.as<std::string>();
-        if (pk == "p") s.push_recovery_p = r.positive(e.second, "push_recovery.p");
-        else if (pk == "v") s.push_recovery_v = r.positive(e.second, "push_recovery.v");
-        else throw InputError(name + ": unknown key 'push_recovery." + pk + "'");
-      }
-    } else {
-      throw InputError(name + ": unknown key '" + k + "'");
-    }
-  }
-  if (!have_duration) throw InputError(name + ": missing key 'duration'");
-  if (!terrain_seed_given) s.terrain_spec.seed = static_cast<unsigned>(s.seed);
+  if (!root.IsDefined() || root.IsNull()) throw InputError(name + ": empty scenario (expected at least 'duration')");
+  if (!root.IsMap()) throw InputError(name + ": expected a mapping at the top level, got " + yaml::shown(root));
+  scenarioSchema().read(root, s, Where{name, ""});
+  if (!root["duration"]) throw InputError(name + ": missing key 'duration'");
+  if (!(root["terrain"].IsMap() && root["terrain"]["seed"])) s.terrain_spec.seed = static_cast<unsigned>(s.seed);
   if (s.command.empty()) s.command.push_back({});
   return s;
 }
 
-Scenario loadScenario(const std::filesystem::path& file) {
-  return parseScenario(readTextFile(file), file.string());
-}
+Scenario loadScenario(const std::filesystem::path& file) { return readScenario(yaml::loadFile(file), file.string()); }
 
 }  // namespace hzdhlip::sim

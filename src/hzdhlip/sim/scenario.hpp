@@ -13,6 +13,7 @@
 #include "hzdhlip/estimation/state_estimator.hpp"
 #include "hzdhlip/perturb/perturb.hpp"
 #include "hzdhlip/terrain/terrain.hpp"
+#include "hzdhlip/util/schema.hpp"
 
 namespace hzdhlip::sim {
 
@@ -39,7 +40,7 @@ struct Scenario {
   std::string estimator = "truth";   // "truth" (ground truth) or "kalman" (simulated sensors + ESKF)
   est::SensorSpec sensors;           // `sensors:` (with estimator: kalman)
   ModelMismatch mismatch;            // `mismatch:` (the simulated robot only)
-  std::string controller_overrides;  // `controller:` settings applied over the loaded ones (YAML text)
+  YAML::Node controller_overrides;   // `controller:` settings applied over the loaded ones (checked)
   std::uint64_t seed = 0;            // sensor noise; the rough terrain's seed defaults to it
   double control_rate = 1000.0;      // controller ticks per second [Hz]; a divisor of the physics rate
   std::string start = "standing";    // initial posture: "standing" (the robot file's, feet on the floor)
@@ -54,6 +55,13 @@ struct Scenario {
 
 // Parses YAML text; `name` is used in the messages.
 Scenario parseScenario(const std::string& yaml, const std::string& name);
+// The same from a parsed document (yaml::parse, which refuses duplicate keys).
+Scenario readScenario(const YAML::Node& root, const std::string& name);
 Scenario loadScenario(const std::filesystem::path& file);
+
+// The scenario format's keys, and those of a `pushes:` entry (docs/scenario-format.md's
+// tables are checked against them).
+const Schema<Scenario>& scenarioSchema();
+const Schema<Push>& pushSchema();
 
 }  // namespace hzdhlip::sim

@@ -25,7 +25,7 @@ namespace hzdhlip::sim {
 std::filesystem::path defaultLibraryPath() { return dataDir() / "gaits" / "adam_library.yaml"; }
 
 control::ControllerConfig controllerConfigFor(const SimSetup& setup, const Scenario& sc) {
-  if (sc.controller_overrides.empty()) return setup.controller;
+  if (!sc.controller_overrides.IsMap()) return setup.controller;
   return control::applyControllerConfig(sc.controller_overrides, setup.controller, sc.name + ": controller");
 }
 

@@ -1,3 +1,5 @@
+// Terrain for the scenarios: the `terrain:` schema and reader, the generators of the rough
+// pile, slope and steps as static boxes, their height field, and the scene they go into.
 #include "hzdhlip/terrain/terrain.hpp"
 
 #include <unistd.h>
@@ -15,23 +17,6 @@
 
 namespace hzdhlip {
 namespace {
-
-void readRange(const YAML::Node& n, double out[2], const std::string& key) {
-  if (!n.IsSequence() || n.size() != 2) throw InputError(key + ": expected [min, max]");
-  out[0] = n[0].as<double>();
-  out[1] = n[1].as<double>();
-  if (!(std::isfinite(out[0]) && std::isfinite(out[1]) && out[0] <= out[1])) {
-    throw InputError(key + ": expected finite [min, max] with min <= max");
-  }
-}
-
-double positive(const YAML::Node& n, const std::string& key, bool allow_zero = false) {
-  const double v = n.as<double>();
-  if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0)) {
-    throw InputError(key + ": expected a positive number, got " + n.as<std::string>());
-  }
-  return v;
-}
 
 // Whether a mat of size sx x sy at (cx, cy, yaw) lies flat on the boxes: 5 x 5 samples of its
 // footprint all at one height (returned in `base`), or, when `levels` is not empty, each at one
@@ -118,89 +103,106 @@ const char* terrainTypeName(TerrainSpec::Type t) {
   return "?";
 }
 
+namespace {
+
+using yaml::Range;
+using yaml::Where;
+
+// A [min, max] pair with min in `r` and min <= max.
+Schema<TerrainSpec>::Reader interval(double (TerrainSpec::*f)[2], Range r) {
+  return [f, r](TerrainSpec& s, const YAML::Node& n, const Where& at) {
+    const auto v = yaml::numbers(n, at, 2, r);
+    if (!(v[0] <= v[1])) at.fail("expected [min, max] with min <= max, got " + yaml::shown(n));
+    (s.*f)[0] = v[0];
+    (s.*f)[1] = v[1];
+  };
+}
+
+// The keys each type takes besides type and friction.
+std::vector<std::string> keysOf(TerrainSpec::Type t) {
+  switch (t) {
+    case TerrainSpec::Type::Flat: return {};
+    case TerrainSpec::Type::Rough:
+      return {"seed", "max_height", "mats", "mat_size", "mat_thickness", "region_x", "region_y", "stacking", "layout",
+              "peak_size"};
+    case TerrainSpec::Type::Slope: return {"angle", "start"};
+    case TerrainSpec::Type::Steps: return {"height", "depth", "count", "start"};
+  }
+  return {};
+}
+
+}  // namespace
+
+const Schema<TerrainSpec>& terrainSchema() {
+  static const Schema<TerrainSpec> s = [] {
+    Schema<TerrainSpec> c("terrain");
+    c.custom("type", "string", "flat, rough, slope, steps", "", "the kind of ground (required)",
+             [](TerrainSpec& x, const YAML::Node& n, const Where& at) {
+               const std::string t = yaml::choice(n, at, {"flat", "rough", "slope", "steps"});
+               x.type = t == "rough" ? TerrainSpec::Type::Rough : t == "slope" ? TerrainSpec::Type::Slope
+                        : t == "steps" ? TerrainSpec::Type::Steps : TerrainSpec::Type::Flat;
+             },
+             [](const TerrainSpec& x) { return std::string(terrainTypeName(x.type)); });
+    c.number("friction", &TerrainSpec::friction, Range::above(0, 10), "", "sliding friction of the terrain geoms");
+    c.integer("seed", &TerrainSpec::seed, Range::between(0, 4294967295.0, "32-bit"), "",
+              "rough: the pile's seed (absent: the scenario's seed)");
+    c.number("max_height", &TerrainSpec::max_height, Range::above(0, 1, "a pile above the robot's hips is no terrain"),
+             "m", "rough: no mat's top above this");
+    c.integer("mats", &TerrainSpec::mats,
+              Range::between(0, 2000, "each mat is settled against every placed one: quadratic in their number"), "",
+              "rough: mats dropped");
+    c.custom("mat_size", "[min, max]", "> 0", "m", "rough: range of the mats' side lengths",
+             interval(&TerrainSpec::mat_size, Range::above(0, 10)));
+    c.custom("mat_thickness", "[min, max]", "> 0", "m", "rough: range of the mats' thickness",
+             interval(&TerrainSpec::mat_thickness, Range::above(0, 1)));
+    c.custom("region_x", "[min, max]", "[-100, 100]", "m", "rough: x range of the mats' centres",
+             interval(&TerrainSpec::region_x, Range::between(-100, 100)));
+    c.custom("region_y", "[min, max]", "[-100, 100]", "m", "rough: y range of the mats' centres",
+             interval(&TerrainSpec::region_y, Range::between(-100, 100)));
+    c.number("stacking", &TerrainSpec::stacking, Range::between(0, 1), "",
+             "rough: probability that a mat is dropped onto a placed mat (layout scatter)");
+    c.custom("layout", "string", "scatter, mound", "", "rough: mats anywhere, or in layers of one hill",
+             [](TerrainSpec& x, const YAML::Node& n, const Where& at) {
+               x.layout = yaml::choice(n, at, {"scatter", "mound"}) == "mound" ? TerrainSpec::Layout::Mound
+                                                                               : TerrainSpec::Layout::Scatter;
+             },
+             [](const TerrainSpec& x) { return std::string(x.layout == TerrainSpec::Layout::Mound ? "mound" : "scatter"); });
+    c.custom("peak_size", "[x, y]", "> 0", "m", "rough, mound: footprint of the top layer",
+             [](TerrainSpec& x, const YAML::Node& n, const Where& at) {
+               const auto v = yaml::numbers(n, at, 2, Range::above(0, 100));
+               x.peak_size[0] = v[0];
+               x.peak_size[1] = v[1];
+             });
+    c.number("angle", &TerrainSpec::angle, Range::between(-0.5, 0.5), "rad", "slope: rise (negative: descending)");
+    c.number("start", &TerrainSpec::start, Range::between(-100, 100), "m", "slope, steps: x where it begins");
+    c.number("height", &TerrainSpec::height, Range::between(-0.3, 0.3), "m", "steps: rise of each step");
+    c.number("depth", &TerrainSpec::depth, Range::above(0, 10), "m", "steps: depth of each step");
+    c.integer("count", &TerrainSpec::count, Range::between(1, 100), "", "steps: number of steps, then a landing");
+    return c;
+  }();
+  return s;
+}
+
 TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where) {
   TerrainSpec s;
-  if (!node || node.IsNull()) return s;
-  const std::string w = where + ": terrain";
-  try {
-    if (!node.IsMap()) throw InputError(w + ": expected a mapping like {type: flat}");
-    if (!node["type"]) throw InputError(w + ": missing key 'type' (flat, rough, slope or steps)");
-    const auto type = node["type"].as<std::string>();
-    std::set<std::string> allowed{"type", "friction"};
-    if (type == "flat") {
-      s.type = TerrainSpec::Type::Flat;
-    } else if (type == "rough") {
-      s.type = TerrainSpec::Type::Rough;
-      allowed.insert({"seed", "max_height", "mats", "mat_size", "mat_thickness", "region_x", "region_y", "stacking",
-                      "layout", "peak_size"});
-    } else if (type == "slope") {
-      s.type = TerrainSpec::Type::Slope;
-      allowed.insert({"angle", "start"});
-    } else if (type == "steps") {
-      s.type = TerrainSpec::Type::Steps;
-      allowed.insert({"height", "depth", "count", "start"});
-    } else {
-      throw InputError(w + ".type: expected flat, rough, slope or steps, got '" + type + "'");
+  if (!node.IsDefined() || node.IsNull()) return s;
+  const Where at{where, "terrain"};
+  if (!node.IsMap()) at.fail("expected a mapping like {type: flat}, got " + yaml::shown(node));
+  if (!node["type"]) at.fail("missing key 'type' (flat, rough, slope or steps)");
+  terrainSchema().find("type")->read(s, node["type"], at / "type");
+  std::vector<std::string> allowed = keysOf(s.type);
+  allowed.insert(allowed.end(), {"type", "friction"});
+  for (const auto& kv : node) {
+    const std::string k = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where + ": unknown key 'terrain." + k + "' for type " + terrainTypeName(s.type) + " (its keys: " +
+                       list + ")");
     }
-    for (const auto& kv : node) {
-      const auto key = kv.first.as<std::string>();
-      if (!allowed.count(key)) throw InputError(w + ": unknown key '" + key + "' for type " + type);
-    }
-    if (node["friction"]) s.friction = positive(node["friction"], w + ".friction");
-    if (node["seed"]) s.seed = node["seed"].as<unsigned>();
-    if (node["max_height"]) s.max_height = positive(node["max_height"], w + ".max_height");
-    if (node["mats"]) {
-      s.mats = node["mats"].as<int>();
-      if (s.mats < 0 || s.mats > 10000) throw InputError(w + ".mats: expected 0 to 10000");
-    }
-    if (node["mat_size"]) readRange(node["mat_size"], s.mat_size, w + ".mat_size");
-    if (node["mat_thickness"]) readRange(node["mat_thickness"], s.mat_thickness, w + ".mat_thickness");
-    if (node["region_x"]) readRange(node["region_x"], s.region_x, w + ".region_x");
-    if (node["region_y"]) readRange(node["region_y"], s.region_y, w + ".region_y");
-    if (s.mat_size[0] <= 0 || s.mat_thickness[0] <= 0) throw InputError(w + ": mat sizes must be positive");
-    if (node["stacking"]) {
-      s.stacking = node["stacking"].as<double>();
-      if (!(s.stacking >= 0 && s.stacking <= 1)) {
-        throw InputError(w + ".stacking: expected a probability in [0, 1], got " + node["stacking"].as<std::string>());
-      }
-    }
-    if (node["layout"]) {
-      const auto layout = node["layout"].as<std::string>();
-      if (layout == "scatter") {
-        s.layout = TerrainSpec::Layout::Scatter;
-      } else if (layout == "mound") {
-        s.layout = TerrainSpec::Layout::Mound;
-      } else {
-        throw InputError(w + ".layout: expected scatter or mound, got '" + layout + "'");
-      }
-    }
-    if (node["peak_size"]) {
-      const auto& n = node["peak_size"];
-      if (!n.IsSequence() || n.size() != 2) throw InputError(w + ".peak_size: expected [x, y]");
-      for (int i = 0; i < 2; ++i) s.peak_size[i] = positive(n[i], w + ".peak_size");
-    }
-    if (s.layout == TerrainSpec::Layout::Mound && s.stacking > 0) {
-      throw InputError(w + ": stacking applies to layout scatter only");
-    }
-    if (node["angle"]) {
-      s.angle = node["angle"].as<double>();
-      if (!std::isfinite(s.angle) || std::abs(s.angle) > 0.5) {
-        throw InputError(w + ".angle: expected a slope in [-0.5, 0.5] rad, got " + node["angle"].as<std::string>());
-      }
-    }
-    if (node["start"]) s.start = node["start"].as<double>();
-    if (node["height"]) {
-      s.height = node["height"].as<double>();
-      if (!std::isfinite(s.height) || std::abs(s.height) > 0.3) throw InputError(w + ".height: expected |height| <= 0.3 m");
-    }
-    if (node["depth"]) s.depth = positive(node["depth"], w + ".depth");
-    if (node["count"]) {
-      s.count = node["count"].as<int>();
-      if (s.count < 1 || s.count > 100) throw InputError(w + ".count: expected 1 to 100");
-    }
-  } catch (const YAML::Exception& e) {
-    throw InputError(w + ": " + e.what());
   }
+  terrainSchema().read(node, s, at);
+  if (s.layout == TerrainSpec::Layout::Mound && s.stacking > 0) at.fail("stacking applies to layout scatter only");
   return s;
 }
 

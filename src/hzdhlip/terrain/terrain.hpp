@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "hzdhlip/model/mujoco_model.hpp"
+#include "hzdhlip/util/schema.hpp"
 
 namespace hzdhlip {
 
@@ -64,6 +65,8 @@ struct TerrainSpec {
 
 // Parses a scenario's `terrain:` mapping. Errors name `where` and the key.
 TerrainSpec parseTerrain(const YAML::Node& node, const std::string& where);
+// Its keys (docs/scenario-format.md's table is checked against it).
+const Schema<TerrainSpec>& terrainSchema();
 const char* terrainTypeName(TerrainSpec::Type t);
 
 // One static box: centre, half sizes, yaw (about z) and pitch (about y) [rad].

@@ -1,3 +1,4 @@
+// File helpers (files.hpp): atomic writes, whole-file reads, the bundled data directory.
 #include "hzdhlip/util/files.hpp"
 
 #include <cstdlib>
@@ -35,6 +36,8 @@ void writeFileAtomic(const std::filesystem::path& path,
 }
 
 std::string readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open file");
   std::ostringstream ss;
