@@ -16,8 +16,8 @@
 // keys do, starting from the command of that moment. The robot walks in the scenario's world
 // as in `hzdhlip sim` (sim::scenarioModel, sim::ScenarioPushes): on its terrain, with its
 // model mismatch (including the actuator delay), and its pushes act at their times (after R
-// again from t = 0); P adds the viewer's own push on top. The estimator is always the true
-// state (estimator: kalman is not run here).
+// again from t = 0); P adds the viewer's own push on top. The loop is sim::ClosedLoop, the
+// one `hzdhlip sim` runs (with the scenario's estimator too).
 //
 // Keys and mouse: see src/hzdhlip/viz/viewer.hpp (arrows vx/vy, Q/E yaw rate, P push,
 // space pause, R reset, Esc quit). The overlay shows the command, the measured torso
@@ -45,7 +45,7 @@
 #include "command.hpp"
 #include "hzdhlip/control/controller.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
-#include "hzdhlip/perturb/perturb.hpp"
+#include "hzdhlip/sim/closed_loop.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/sim/simulator.hpp"
@@ -75,26 +75,16 @@ std::string fmt3(const char* format, double a, double b = 0, double c = 0, doubl
   return buf;
 }
 
-// The closed loop behind the viewer: controller + MuJoCo, one physics step per call, in the
-// scenario's world (terrain, mismatch, pushes) when there is a scenario.
+// The viewer's loop: sim::ClosedLoop (the same closed loop as `hzdhlip sim`) stepped one
+// physics step per call, a control tick every substeps() of them, with the viewer's key push
+// on top of the scenario's pushes.
 struct WalkingLoop {
   std::shared_ptr<const sim::SimSetup> setup;
   std::optional<sim::Scenario> scenario;
-  MjModelPtr world;  // the simulated model: setup's scene with the scenario's terrain and mismatch
-  std::optional<sim::ScenarioPushes> pushes;
-  std::unique_ptr<control::Controller> ctl;
-  std::unique_ptr<ActuatorDelay> delay;  // mismatch.actuator_delay > 0
-  control::RobotState state;
-  Eigen::VectorXd torque, applied;
-  int foot_site[2] = {-1, -1}, foot_geom[2] = {-1, -1};
-  int torso = -1;
-  int n_sub = 1;   // physics steps per control tick
+  sim::ClosedLoop loop;
   long tick = 0;   // physics steps since reset
-  double fall_height = 0.35;
-  bool fell = false;
-  std::string fall_reason;
   bool keys_used = false;  // the keys drive the command (no longer the scenario's table)
-  // Pushes: the scenario's (at their times) and the viewer's key push (P) on top.
+  // The viewer's key push (P), on top of the scenario's.
   double push_duration = 0.1;
   Eigen::Vector3d key_force = Eigen::Vector3d::Zero();
   double key_push_until = -1;
@@ -104,67 +94,22 @@ struct WalkingLoop {
   int last_push = -1, pushes_applied = 0;             // scenario pushes started since reset
 
   WalkingLoop(std::shared_ptr<const sim::SimSetup> s, std::optional<sim::Scenario> sc)
-      : setup(std::move(s)), scenario(std::move(sc)) {
-    world = scenario ? sim::scenarioModel(*setup, *scenario) : MjModelPtr(mj_copyModel(nullptr, setup->mj.get()));
-    const mjModel* m = world.get();
-    for (int k = 0; k < 2; ++k) {
-      const auto& f = setup->robot.foot(static_cast<Side>(k));
-      foot_site[k] = mj_name2id(m, mjOBJ_SITE, f.site.c_str());
-      foot_geom[k] = mj_name2id(m, mjOBJ_GEOM, f.geom.c_str());
-      if (foot_site[k] < 0 || foot_geom[k] < 0) {
-        throw InputError(setup->robot.file.string() + ": foot site '" + f.site + "' or geom '" + f.geom +
-                         "' not in the MuJoCo model");
-      }
-    }
-    torso = mj_name2id(m, mjOBJ_BODY, setup->robot.torso_body.c_str());
-    if (torso < 0) {
-      throw InputError(setup->robot.file.string() + ": torso body '" + setup->robot.torso_body +
-                       "' not in the model");
-    }
-    if (scenario) {
-      const double ratio = 1.0 / (scenario->control_rate * m->opt.timestep);
-      n_sub = static_cast<int>(std::lround(ratio));
-      if (n_sub < 1 || std::abs(ratio - n_sub) > 1e-6) {
-        throw InputError(scenario->name + ": key 'control_rate': expected a divisor of the physics rate " +
-                         std::to_string(1.0 / m->opt.timestep) + " Hz");
-      }
-      fall_height = scenario->fall_height;
-      pushes.emplace(m, *scenario, torso);
-    }
-    ctl = std::make_unique<control::Controller>(setup->model, setup->robot, setup->library,
-                                                scenario ? sim::controllerConfigFor(*setup, *scenario) : setup->controller);
-    state.q.resize(setup->model.n);
-    state.qd.resize(setup->model.n);
-    state.contact_known = true;
-    torque.setZero(setup->model.nu);
-    applied.setZero(setup->model.nu);
-  }
+      : setup(std::move(s)), scenario(std::move(sc)), loop(*setup, scenario ? *scenario : viewScenario()) {}
 
-  double actuatorDelay() const { return scenario ? scenario->mismatch.actuator_delay : 0.0; }
+  // Without a scenario: flat ground, no pushes, the true state, 1 kHz control.
+  static sim::Scenario viewScenario() {
+    sim::Scenario sc;
+    sc.name = "view";
+    return sc;
+  }
+  const mjModel* world() const { return loop.model(); }
   std::string terrainType() const { return scenario ? terrainTypeName(scenario->terrain_spec.type) : "flat"; }
-
-  void readState(const mjData* d) {
-    state.t = d->time;
-    dyn::fromMujoco(setup->model, d->qpos, d->qvel, state.q, state.qd);
-    state.contact[0] = state.contact[1] = false;
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& c = d->contact[i];
-      for (int s = 0; s < 2; ++s) {
-        if (c.geom1 == foot_geom[s] || c.geom2 == foot_geom[s]) state.contact[s] = true;
-      }
-    }
-  }
+  bool fell() const { return loop.fell(); }
+  const control::ControllerStatus& status() const { return loop.status(); }
 
   void reset(const mjModel* m, mjData* d) {
     mj_resetData(m, d);
-    sim::startStanding(m, d, setup->model, setup->robot, setup->library.gaits.front().z0);
-    readState(d);
-    ctl->reset(state);
-    torque.setZero();
-    applied.setZero();
-    if (actuatorDelay() > 0) {
-      delay = std::make_unique<ActuatorDelay>(m->nu, actuatorDelay(), n_sub * m->opt.timestep);
-    }
+    loop.reset(d);
     key_push_until = -1;
     force.setZero();
     scenario_pushing = false;
@@ -172,8 +117,6 @@ struct WalkingLoop {
     last_push = -1;
     pushes_applied = 0;
     tick = 0;
-    fell = false;
-    fall_reason.clear();
   }
 
   void keyPush(const mjData* d, const std::array<double, 3>& f) {
@@ -181,60 +124,29 @@ struct WalkingLoop {
     key_push_until = d->time + push_duration;
   }
 
-  void checkFall(const mjModel* m, const mjData* d) {
-    if (fell) return;
-    for (int i = 0; i < d->ncon && !fell; ++i) {
-      const mjContact& c = d->contact[i];
-      for (int g : {c.geom1, c.geom2}) {
-        if (m->geom_bodyid[g] == 0 || g == foot_geom[0] || g == foot_geom[1]) continue;
-        const char* nm = mj_id2name(m, mjOBJ_GEOM, g);
-        fall_reason = std::string("geom '") + (nm ? nm : "?") + "' on the ground" +
-                      fmt3(" at t = %.2f s", d->time);
-        fell = true;
-        break;
-      }
-    }
-    if (!fell && d->xpos[3 * torso + 2] < fall_height) {
-      fell = true;
-      fall_reason = fmt3("torso below %.2f m at t = %.2f s", fall_height, d->time);
-    }
-  }
-
-  // One physics step; every n_sub steps a control tick (as sim::simulate: torques through
-  // the actuator delay, then the pushes acting at the tick's time, held over the tick).
+  // One physics step; every substeps() steps a control tick (torques through the actuator
+  // delay, the scenario's pushes acting at the tick's time, held over the tick).
   void step(const mjModel* m, mjData* d, const viz::ViewerCommand& c) {
-    if (tick % n_sub == 0) {
-      readState(d);
-      ctl->update(state, control::Command{c.vx, c.vy, c.yaw_rate}, torque);
-      if (delay) {
-        delay->step(d->time, torque, applied);
-      } else {
-        applied = torque;
-      }
-      for (int a = 0; a < m->nu; ++a) d->ctrl[a] = applied[a];
-      if (pushes) {
-        force = pushes->apply(m, d, d->time);
-        const int active = pushes->activeAt(d->time);
-        if (active >= 0 && active != last_push) ++pushes_applied;
-        last_push = active;
-        scenario_pushing = active >= 0;
-      } else {
-        for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * torso + k] = 0;
-        force.setZero();
-      }
+    if (tick % loop.substeps() == 0) {
+      loop.control(d, control::Command{c.vx, c.vy, c.yaw_rate});
+      force = loop.pushForce();
+      const int active = loop.activePush();
+      if (active >= 0 && active != last_push) ++pushes_applied;
+      last_push = active;
+      scenario_pushing = active >= 0;
       if (d->time < key_push_until - 1e-9) {
+        const int torso = loop.torso();
         for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * torso + k] += key_force[k];
         force += key_force;
       }
     }
-    mj_step(m, d);
+    loop.physics(d, 1);
     impulse += force * m->opt.timestep;
     ++tick;
-    checkFall(m, d);
   }
 
   viz::OverlayLines overlay() const {
-    const control::ControllerStatus& st = ctl->status();
+    const control::ControllerStatus& st = status();
     viz::OverlayLines lines;
     lines.emplace_back("stance, steps", std::string(sideName(st.stance)) + ", " + std::to_string(st.steps) +
                                             fmt3("  (gait vx %+.2f m/s)", st.gait_vx) +
@@ -247,14 +159,14 @@ struct WalkingLoop {
                                      (scenario_pushing ? "  (scenario)" : "  (key)"));
     }
     if (scenario) {
-      const int geoms = sim::terrainGeomCount(*setup, world.get());
+      const int geoms = sim::terrainGeomCount(*setup, world());
       std::string world_line = terrainType() + " terrain" + (geoms > 0 ? " (" + std::to_string(geoms) + " geoms)" : "");
       if (scenario->mismatch.any()) world_line += ", model mismatch";
       if (!scenario->pushes.empty()) world_line += ", " + std::to_string(scenario->pushes.size()) + " pushes";
       lines.emplace_back("scenario world", world_line);
     }
     if (st.safe_stop) lines.emplace_back("SAFE STOP", "non-finite state: press R");
-    if (fell) lines.emplace_back("FELL", fall_reason + ": press R");
+    if (fell()) lines.emplace_back("FELL", loop.fallReason() + ": press R");
     return lines;
   }
 };
@@ -336,7 +248,7 @@ RunFn setupView(CLI::App& sub) {
       if (setup->library.gaits.empty()) throw InputError("view: the gait library has no gaits");
       loop = std::make_shared<WalkingLoop>(setup, std::move(sc));
       loop->push_duration = vo.push_duration;
-      m = loop->world.get();
+      m = loop->world();
       cb = walkingCallbacks(loop);
       vo.torso_body = setup->robot.torso_body;
       const double lo = setup->library.gaits.front().vx, hi = setup->library.gaits.back().vx;
@@ -351,9 +263,9 @@ RunFn setupView(CLI::App& sub) {
     if (o->json) {
       nlohmann::json j;
       j["sim_time"] = d->time;
-      j["steps"] = loop ? loop->ctl->status().steps : 0;
-      j["fell"] = loop ? loop->fell : false;
-      if (loop && loop->fell) j["fall_reason"] = loop->fall_reason;
+      j["steps"] = loop ? loop->status().steps : 0;
+      j["fell"] = loop ? loop->fell() : false;
+      if (loop && loop->fell()) j["fall_reason"] = loop->loop.fallReason();
       const int torso = mj_name2id(m, mjOBJ_BODY, vo.torso_body.c_str());
       if (torso >= 0) {
         j["torso"] = {d->xpos[3 * torso], d->xpos[3 * torso + 1], d->xpos[3 * torso + 2]};
