@@ -158,7 +158,8 @@ Scenario readScenario(const YAML::Node& root, const std::string& name) {
   if (!root.IsMap()) throw InputError(name + ": expected a mapping at the top level, got " + yaml::shown(root));
   scenarioSchema().read(root, s, Where{name, ""});
   if (!root["duration"]) throw InputError(name + ": missing key 'duration'");
-  if (!(root["terrain"].IsMap() && root["terrain"]["seed"])) s.terrain_spec.seed = static_cast<unsigned>(s.seed);
+  const YAML::Node terrain = root["terrain"];
+  if (!(terrain && terrain.IsMap() && terrain["seed"])) s.terrain_spec.seed = static_cast<unsigned>(s.seed);
   if (s.command.empty()) s.command.push_back({});
   return s;
 }
