@@ -6,7 +6,7 @@
 # 0.11 m maximum). On this pile the path rises at most to about 3-5 cm: `hzdhlip sim --json`
 # reports the highest foothold of a run as max_foothold_height. With the generator's default
 # 2-4 cm mats the landing shin catches mat edges and the pile is NOT crossed
-# (data/sweeps/rough_terrain_thick_mats.yaml; docs/controller.md "Terrain"). A taller pile of
+# (data/sweeps/rough_terrain_thick_mats.yaml; docs/results.md "Terrain"). A taller pile of
 # the same mats (terrain.stacking 0.5, data/sweeps/rough_terrain_stacked.yaml) is crossed on
 # 10 of 20 seeds only, and a hill of them whose top is at 0.10-0.11 m (terrain.layout mound,
 # data/sweeps/rough_terrain_mound.yaml) on 5 of 20.
@@ -15,14 +15,14 @@
 # lowering it (0.5 m/s) after the nominal end of the step until it lands (a step down),
 # accepts a touchdown from tau = 0.6 on (a step up), holds a foot that is still far from its
 # step (touchdown hold), lets the swing foot's height follow the torso's tilt as the
-# whole-body IK has it (swing_leg_measured_axes z = 0), and carries the COM and swing-height
+# whole-body IK has it (swing.measured_axes z = 0), and carries the COM and swing-height
 # references over a change of stance level, blending the jump out over the step
-# (height_transition_*; on the seeds 100-119 and 200-219 it was tuned on: 28 of 40 crossed
+# (touchdown.height_transition; on the seeds 100-119 and 200-219 it was tuned on: 28 of 40 crossed
 # without it, 39 with it). The point feet cannot stop the torso's yaw drift on this pile, so
-# the heading frame follows the torso (heading_follow, 5 /s) and is turned back to the
-# commanded course (course_hold, 2 /s): on 720 seeds not tuned on it crosses 92 %. Without
+# the heading frame follows the torso (heading.follow, 5 /s) and is turned back to the
+# commanded course (heading.course_hold, 2 /s): on 720 seeds not tuned on it crosses 92 %. Without
 # those two keys it crossed 163 of the fresh seeds 800-999, against 182 with them
-# (docs/controller.md "Terrain").
+# (docs/results.md "Terrain").
 duration: 20.0
 command:
   - [0.0, 0.0, 0.0, 0.0]
@@ -30,7 +30,8 @@ command:
 terrain: {type: rough, max_height: 0.11, mat_thickness: [0.01, 0.02]}
 estimator: kalman
 mismatch: {}     # none (a sweep sets keys here, e.g. data/sweeps/rough_terrain_yaw_friction.yaml)
-controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,
-             swing_leg_measured_axes: [1, 1, 0], height_transition_com_phase: 1.0,
-             height_transition_swing_phase: 0.8, heading_follow: 5, course_hold: 2}
+controller:
+  swing: {clearance: 0.03, descent_speed: 0.5, hold: {gain: 0.3}, measured_axes: [1, 1, 0]}
+  touchdown: {min_phase: 0.6, height_transition: {com_phase: 1.0, swing_phase: 0.8}}
+  heading: {follow: {rate: 5}, course_hold: 2}
 seed: 0

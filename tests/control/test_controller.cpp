@@ -209,9 +209,11 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
     }
   };
   check(defaultControllerConfig(), "defaults");
-  // Every option on the tick's path: the angular-momentum velocity, the swing-height terms.
+  // Every option on the tick's path: the swing-height terms, heading follow, height transition.
   ControllerConfig cfg = defaultControllerConfig();
-  cfg.hlip_velocity = "angular_momentum";
+  cfg.height_transition_com_phase = 1.0;
+  cfg.height_transition_swing_phase = 0.8;
+  cfg.course_hold = 2.0;
   cfg.swing_z_clearance = 0.03;
   cfg.swing_z_descent_speed = 0.3;
   cfg.swing_z_hold_gain = 0.5;
@@ -219,8 +221,6 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   cfg.heading_follow_deadband = 0.05;
   cfg.swing_leg_ik = "whole_body";  // the default is measured_base
   check(cfg, "options");
-  cfg.swing_leg_ik = "measured_roll";
-  check(cfg, "measured_roll");
 }
 
 // The touchdown hold raises the swing target by gain · (distance to the step − deadband),
@@ -403,9 +403,7 @@ TEST(ControlController, CourseHoldTurnsTheHeadingBackToTheCommandedCourse) {
 // leg's joint targets put the foot on its world target from the measured base and stance
 // leg, and give it the planned rate relative to the stance foot; the whole-body IK's
 // targets, which assume the torso at its own target, miss it by about the roll times the
-// leg length. measured_roll / measured_tilt: the same with the base pitch and yaw / the yaw
-// at the IK's values, so with the torso also yawed the whole-body solution's yaw is kept (the
-// target is met relative to the stance foot, not in the world).
+// leg length.
 TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   const auto& a = adam();
   const int base = a.model.baseQ();
@@ -456,7 +454,7 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     on_cfg.swing_leg_ik = mode;
     on_cfg.swing_leg_yaw_follow = follow;
     on_cfg.swing_leg_yaw_deadband = 0.2;
-    on_cfg.step_freeze_phase = 0.01;  // the step held after the first tick (for the rate check)
+    on_cfg.step_filter_time = 1e9;  // the step held after the first tick (for the rate check)
     Controller on(a.model, a.robot, a.lib, on_cfg), off(a.model, a.robot, a.lib, whole_body);
     const RobotState s = tickRolled(on, off, yaw, yaw_rate);
     const auto& st = on.status();
@@ -469,8 +467,7 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     Eigen::Vector3d p_on, v_on, p_off, v_off;
     footWith(on, s, p_on, v_on);
     footWith(off, s, p_off, v_off);
-    // Where the target is met: in the world from the measured base, or relative to the stance
-    // foot in the configuration with the IK's base pitch and yaw.
+    // Where the target is met: in the world from the measured base.
     Eigen::Vector3d target = toWorld(st.swing_target);
     // Yaw follow: the target turned about the stance foot by follow · (yaw error − deadband),
     // the deadband 0.2 rad shrunk by 1 + |yaw-rate command| / swing_leg_yaw_turn_rate.
@@ -478,14 +475,6 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
     const double db = 0.2 / (1.0 + std::abs(yaw_rate) / on_cfg.swing_leg_yaw_turn_rate);
     const double turn = follow * std::copysign(std::max(0.0, std::abs(yerr) - db), yerr);
     target.head<2>() = Eigen::Rotation2Dd(turn) * target.head<2>().eval();
-    if (mode == "measured_roll" || mode == "measured_tilt") {
-      Eigen::VectorXd q = s.q;
-      if (mode == "measured_roll") q[base + 4] = on.targetPositions()[base + 4];
-      q[base + 5] = on.targetPositions()[base + 5];
-      for (int k : leg) q[k] = on.targetPositions()[k];
-      dyn::forwardKinematics(a.model, d, q);
-      p_on = dyn::framePosition(d, foot) - dyn::framePosition(d, stance_foot);
-    }
     // (With a yaw-rate command the IK's base yaw, used above for the yaw error, is a few
     // 0.01 rad off the controller's torso-yaw target, so the check is looser; the deadband's
     // shrinking alone moves the target by 3 cm here.)
@@ -513,8 +502,6 @@ TEST(ControlController, MeasuredBaseSwingLegReachesTheWorldTarget) {
   run("measured_base", 0.0, 1.0, "measured_base, yaw follow (no yaw error)");
   run("measured_base", 0.45, 1.0, "measured_base, torso yawed by 0.45 rad, yaw follow");
   run("measured_base", 0.15, 1.0, "measured_base, torso yawed by 0.15 rad, turning at 0.5 rad/s", 0.5);
-  run("measured_roll", 0.2, 0.0, "measured_roll, torso yawed by 0.2 rad");
-  run("measured_tilt", 0.2, 0.0, "measured_tilt, torso yawed by 0.2 rad");
 
   // swing_leg_measured_axes: with all weights 0 the whole-body targets come back.
   ControllerConfig zero = defaultControllerConfig();
@@ -562,21 +549,28 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   auto expectErrorNaming = [&](const std::string& text, const std::string& key) {
     testing::expectInputErrorNaming([&] { loadControllerConfig(write(text)); }, key, text);
   };
-  expectErrorNaming("step_wdth: 0.1\n", "step_wdth");
-  expectErrorNaming("step_x_max: -1\n", "step_x_max");
-  expectErrorNaming("hlip_velocity: momentum\n", "hlip_velocity");
-  expectErrorNaming("swing_leg_ik: torso\n", "swing_leg_ik");
-  expectErrorNaming("swing_leg_measured_axes: [1, 1]\n", "swing_leg_measured_axes");
-  expectErrorNaming("swing_leg_yaw_turn_rate: 0\n", "swing_leg_yaw_turn_rate");
-  expectErrorNaming("gain_scale_y: [1.0]\n", "gain_scale_y");
-  expectErrorNaming("swing_z_hold_start: 1.0\n", "swing_z_hold_start");
-  expectErrorNaming("swing_z_hold_gain: -0.1\n", "swing_z_hold_gain");
-  expectErrorNaming("heading_follow: -1\n", "heading_follow");
-  expectErrorNaming("course_hold: -1\n", "course_hold");
-  expectErrorNaming("height_transition_com_phase: -0.1\n", "height_transition_com_phase");
-  expectErrorNaming("height_transition_swing_phase: 2\n", "height_transition_swing_phase");
-  expectErrorNaming("height_transition_max: -1\n", "height_transition_max");
-  EXPECT_EQ(loadControllerConfig(write("gain_scale_y: [0.9, 0.8]\n")).gain_scale.row(1), Eigen::RowVector2d(0.9, 0.8));
+  expectErrorNaming("stepping: {wdth: 0.1}\n", "stepping.wdth");
+  expectErrorNaming("stepping: {x_max: -1}\n", "stepping.x_max");
+  expectErrorNaming("swing: {leg_ik: torso}\n", "swing.leg_ik");
+  expectErrorNaming("swing: {leg_ik: measured_roll}\n", "swing.leg_ik");
+  expectErrorNaming("swing: {measured_axes: [1, 1]}\n", "swing.measured_axes");
+  expectErrorNaming("swing: {yaw_turn_rate: 0}\n", "swing.yaw_turn_rate");
+  expectErrorNaming("stepping: {gain_scale_y: [1.0]}\n", "stepping.gain_scale_y");
+  expectErrorNaming("swing: {hold: {start: 1.0}}\n", "swing.hold.start");
+  expectErrorNaming("swing: {hold: {gain: -0.1}}\n", "swing.hold.gain");
+  expectErrorNaming("heading: {follow: {rate: -1}}\n", "heading.follow.rate");
+  expectErrorNaming("heading: {course_hold: -1}\n", "heading.course_hold");
+  expectErrorNaming("touchdown: {height_transition: {com_phase: -0.1}}\n", "touchdown.height_transition.com_phase");
+  expectErrorNaming("touchdown: {height_transition: {swing_phase: 2}}\n", "touchdown.height_transition.swing_phase");
+  expectErrorNaming("touchdown: {height_transition: {max: -1}}\n", "touchdown.height_transition.max");
+  expectErrorNaming("touchdown: 3\n", "touchdown");
+  // The flat spelling of earlier versions names the new key; removed options say so.
+  expectErrorNaming("step_x_max: 0.3\n", "is now 'stepping.x_max'");
+  expectErrorNaming("heading_follow: 5\n", "is now 'heading.follow.rate'");
+  expectErrorNaming("hlip_velocity: com\n", "'hlip_velocity' was removed");
+  expectErrorNaming("gain: lqr\n", "'gain' was removed");
+  EXPECT_EQ(loadControllerConfig(write("stepping: {gain_scale_y: [0.9, 0.8]}\n")).gain_scale.row(1),
+            Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).
   const ControllerConfig f = loadControllerConfig(defaultControllerConfigPath()), d = defaultControllerConfig();
   EXPECT_EQ(f.step_time_adaptation, d.step_time_adaptation);
@@ -585,18 +579,12 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   EXPECT_EQ(f.swing_z_end_offset, d.swing_z_end_offset);
   EXPECT_EQ(f.step_y_min, d.step_y_min);
   EXPECT_EQ(f.arm_yaw_gain, d.arm_yaw_gain);
-  EXPECT_EQ(f.hlip_velocity, d.hlip_velocity);
   EXPECT_EQ(f.swing_leg_ik, d.swing_leg_ik);
   EXPECT_EQ(f.gain_scale, d.gain_scale);
   EXPECT_EQ(f.swing_leg_measured_axes, d.swing_leg_measured_axes);
   EXPECT_EQ(f.swing_leg_yaw_follow, d.swing_leg_yaw_follow);
   EXPECT_EQ(f.swing_leg_yaw_deadband, d.swing_leg_yaw_deadband);
   EXPECT_EQ(f.swing_leg_yaw_turn_rate, d.swing_leg_yaw_turn_rate);
-  // The LQR option builds (its closed-loop eigenvalues are checked at construction).
-  const auto& a = adam();
-  ControllerConfig c = defaultControllerConfig();
-  c.gain = "lqr";
-  EXPECT_NO_THROW(Controller(a.model, a.robot, a.lib, c));
 }
 
 TEST(ControlGaitSynth, NodesSatisfyTheOutputsAndTheHlipOrbit) {

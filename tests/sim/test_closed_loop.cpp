@@ -161,7 +161,7 @@ TEST(SimClosedLoop, BundledLateralPushRecoveredWithinFourSteps) {
 
 // The same push at four phases spread over one step (a right touchdown at t = 5.2 s), in
 // both directions: measured 5, 4, 4, 4 steps for +y and 3, 4, 5, 6 for -y (the 12-phase
-// table is data/sweeps/push_lateral.yaml; docs/controller.md "Push recovery"). Not every
+// table is data/sweeps/push_lateral.yaml; docs/results.md "Push recovery"). Not every
 // phase makes the paper's 4: a push towards the stance side late in a stance asks for a
 // step across the stance foot, which the step bounds forbid.
 TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {

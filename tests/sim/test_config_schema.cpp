@@ -120,12 +120,12 @@ TEST(ConfigSchema, ADirectoryIsNotAnEmptyScenario) {
 }
 
 TEST(ConfigSchema, ControllerAndRobotFilesRefuseDuplicatesAndBadValues) {
-  testing::expectInputErrorNaming([&] { control::applyControllerConfig("min_phase: 0.6\nmin_phase: 0.7\n", {}, "c.yaml"); },
-                                  "given twice");
-  testing::expectInputErrorNaming([&] { control::applyControllerConfig("ik_iterations: 1e9\n", {}, "c.yaml"); },
-                                  "ik_iterations");
-  testing::expectInputErrorNaming([&] { control::applyControllerConfig("stance_gains: {knee_pitch: [1]}\n", {}, "c.yaml"); },
-                                  "stance_gains.knee_pitch");
+  auto controller = [](const std::string& yaml) { return control::applyControllerConfig(yaml, {}, "c.yaml"); };
+  testing::expectInputErrorNaming([&] { controller("touchdown: {min_phase: 0.6, min_phase: 0.7}\n"); },
+                                  "key 'touchdown.min_phase': given twice");
+  testing::expectInputErrorNaming([&] { controller("joints: {ik_iterations: 1e9}\n"); }, "joints.ik_iterations");
+  testing::expectInputErrorNaming([&] { controller("joints: {stance_gains: {knee_pitch: [1]}}\n"); },
+                                  "joints.stance_gains.knee_pitch");
   const fs::path f = fs::temp_directory_path() / "hzdhlip_schema_robot.yaml";
   std::ofstream(f) << "model: x.xml\nfeet: {left: {site: a, geom: b}, right: {site: c}}\n";
   testing::expectInputErrorNaming([&] { loadRobotConfig(f); }, "feet.right.geom");

@@ -63,7 +63,7 @@ TEST(SimRobustness, CrossesStepsBlind) {
 duration: 12.0
 command: [[0, 0, 0, 0], [2.0, 0.2, 0, 0]]
 terrain: {type: steps, height: 0.02, depth: 0.4, count: 4, start: 0.6}
-controller: {swing_z_clearance: 0.02}   # without it a shin catches a step edge (HZD gaits lift 4 cm)
+controller: {swing: {clearance: 0.02}}   # without it a shin catches a step edge (HZD gaits lift 4 cm)
 )", "steps");
   const SimResult r = simulate(setup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;
@@ -89,14 +89,14 @@ TEST(SimRobustness, BundledLateralPushWithTheKalmanEstimatorWithinFourSteps) {
 // The bundled rough-terrain scenario (0.11 m pile of 1-2 cm mats, Kalman estimator) on one
 // of the seeds it was tuned on: crossed, standing on the mats (footholds above 2 cm); with
 // the height transition switched off the same pile is not crossed (seeds 100-119 and
-// 200-219: 28 of 40 without against 39 of 40 with, docs/controller.md "Terrain").
+// 200-219: 28 of 40 without against 39 of 40 with, docs/results.md "Terrain").
 TEST(SimRobustness, BundledRoughTerrainCrossedWithTheHeightTransition) {
   auto scenario = [](bool transition) {
     YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "rough_terrain.yaml").string());
     y["seed"] = 104;
     if (!transition) {
-      y["controller"]["height_transition_com_phase"] = 0.0;
-      y["controller"]["height_transition_swing_phase"] = 0.0;
+      y["controller"]["touchdown"]["height_transition"]["com_phase"] = 0.0;
+      y["controller"]["touchdown"]["height_transition"]["swing_phase"] = 0.0;
     }
     return parseScenario(YAML::Dump(y), transition ? "rough_104" : "rough_104_no_transition");
   };

@@ -56,13 +56,18 @@ TEST(SimScenario, ErrorsNameTheKey) {
   EXPECT_NE(errorOf("duration: 1\nsensors: {imu_rate: -5}\n").find("sensors.imu_rate"), std::string::npos);
   EXPECT_NE(errorOf("duration: 1\nseed: 1.5\n").find("'seed'"), std::string::npos);
   EXPECT_NE(errorOf("command: [[0, 0, 0, 0]]\n").find("duration"), std::string::npos);
-  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing_z_clearence: 0.02}\n").find("'swing_z_clearence'"), std::string::npos);
-  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing_z_clearance: -0.02}\n").find("swing_z_clearance"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing: {clearence: 0.02}}\n").find("'swing.clearence'"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing: {clearance: -0.02}}\n").find("swing.clearance"), std::string::npos);
+  // The flat spelling of earlier versions names the new key; removed options say so.
+  EXPECT_NE(errorOf("duration: 1\ncontroller: {swing_z_clearance: 0.02}\n").find("is now 'swing.clearance'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("duration: 1\ncontroller: {stance_yaw_feedback: 0.5}\n").find("was removed"), std::string::npos);
   EXPECT_NE(errorOf("duration: 1\ncontroller: 3\n").find("'controller'"), std::string::npos);
 }
 
 TEST(SimScenario, ControllerOverridesApplyOverTheLoadedSettings) {
-  const Scenario s = parseScenario("duration: 1\ncontroller: {swing_z_clearance: 0.02, min_phase: 0.6}\n", "s.yaml");
+  const Scenario s =
+      parseScenario("duration: 1\ncontroller: {swing: {clearance: 0.02}, touchdown: {min_phase: 0.6}}\n", "s.yaml");
   control::ControllerConfig base = control::defaultControllerConfig();
   base.step_x_max = 0.2;  // a setting the scenario does not touch stays as loaded
   const control::ControllerConfig c = control::applyControllerConfig(s.controller_overrides, base, "s.yaml");

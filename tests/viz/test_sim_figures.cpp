@@ -122,8 +122,8 @@ const SimRun& roughRun() {
       // The settings for unknown terrain (docs/controller.md, as in the bundled rough-terrain
       // scenario): without them the HZD gaits'
       // 4 cm swing catches a mat edge.
-      "controller: {swing_z_clearance: 0.03, swing_z_descent_speed: 0.5, min_phase: 0.6, swing_z_hold_gain: 0.3,"
-      " swing_leg_measured_axes: [1, 1, 0]}\n"
+      "controller: {swing: {clearance: 0.03, descent_speed: 0.5, hold: {gain: 0.3}, measured_axes: [1, 1, 0]},"
+      " touchdown: {min_phase: 0.6}}\n"
       // A pile the bundled controller crosses (seeds 0-7 of this pile: 5 of 8 crossed; this
       // test is about the figure drawn from a real crossing, not the rate: see the sweep).
       "seed: 2\n");

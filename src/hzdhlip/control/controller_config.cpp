@@ -60,97 +60,61 @@ void gainScale(Schema<C>& c, const std::string& key, int row, const std::string&
            });
 }
 
+// stepping: the H-LIP step law and its filter and bounds (stage_stepping.cpp).
 void steppingKeys(Schema<C>& c) {
-  c.text("gain", &C::gain, {"deadbeat", "lqr"}, "H-LIP step gain K (eq:hlip_step_controller)");
-  c.custom("lqr", "mapping", "{Q: [q_p, q_v], R > 0}", "", "LQR weights (gain: lqr); Q diagonal",
-           [](C& x, const YAML::Node& n, const Where& at) {
-             if (!n.IsMap()) at.fail("expected {Q: [q_p, q_v], R: r}, got " + yaml::shown(n));
-             for (const auto& e : n) {
-               const std::string k = e.first.Scalar();
-               if (k == "Q") {
-                 const auto q = yaml::numbers(e.second, at / "Q", 2);
-                 x.lqr_Q.setZero();
-                 x.lqr_Q(0, 0) = q[0];
-                 x.lqr_Q(1, 1) = q[1];
-               } else if (k == "R") {
-                 x.lqr_R = yaml::number(e.second, at / "R");
-               } else {
-                 throw InputError(at.file + ": unknown key '" + at.key + "." + k + "' (lqr keys: Q, R)");
-               }
-             }
-           },
-           {}, [](const C& x, const Where& at) { yaml::checkNumber(x.lqr_R, at / "R", Range::above(0)); });
-  gainScale(c, "gain_scale_x", 0, "sagittal gain entries scaled: K ∘ [s_p, s_v]");
-  gainScale(c, "gain_scale_y", 1, "frontal gain entries scaled: K ∘ [s_p, s_v]");
-  c.number("step_width", &C::step_width, Range::any(), "m", "P2 orbit's step width W; < 0: the gait's");
-  c.number("step_filter_time", &C::step_filter_time, nonNegative(), "s", "time constant of the step-length low-pass; 0: off");
-  c.number("step_x_max", &C::step_x_max, positive(), "m", "|ℓ_x| bound");
-  c.number("step_y_min", &C::step_y_min, Range::atLeast(-0.1), "m", "the swing foot lands at least this far to its own side");
-  c.number("step_y_max", &C::step_y_max, Range::any(), "m", "... and at most this far (> step_y_min)");
-  c.number("step_freeze_phase", &C::step_freeze_phase, positive(), "", "the step length is held from this τ on (1: never)");
-  c.number("com_height_for_hlip", &C::com_height_for_hlip, Range::any(), "m", "z0 of the H-LIP; < 0: the gait's");
-  c.text("hlip_velocity", &C::hlip_velocity, {"com", "angular_momentum"},
-         "the velocity in z_R: the COM's, or L / (m H) about the stance foot");
-  c.number("step_integral_gain", &C::step_integral_gain, nonNegative(), "m/(m/s)",
-           "sagittal integral action per step on the pre-impact v_x error; 0: off");
-  c.number("step_integral_error_max", &C::step_integral_error_max, nonNegative(), "m/s", "its error clip");
-  c.number("step_integral_max", &C::step_integral_max, nonNegative(), "m", "its offset clip");
-  c.number("step_integral_gain_y", &C::step_integral_gain_y, nonNegative(), "m/m",
-           "frontal integral action per step on the outward pre-impact COM offset; 0: off");
-  c.number("step_integral_error_max_y", &C::step_integral_error_max_y, nonNegative(), "m", "its error clip");
-  c.number("step_integral_max_y", &C::step_integral_max_y, nonNegative(), "m", "its offset clip");
-}
-
-void timingKeys(Schema<C>& c) {
-  c.number("min_phase", &C::min_phase, Range{0, 1, true, true, ""}, "", "touchdown accepted from this τ on");
-  c.number("max_phase", &C::max_phase, Range::atLeast(1), "", "time fallback: stance switch at this τ");
-  c.number("step_time_adaptation", &C::step_time_adaptation, unit(), "",
+  gainScale(c, "stepping.gain_scale_x", 0, "sagittal deadbeat gain's entries scaled: K ∘ [s_p, s_v]");
+  gainScale(c, "stepping.gain_scale_y", 1, "frontal deadbeat gain's entries scaled (chosen on the lateral push sweep)");
+  c.number("stepping.width", &C::step_width, Range::any(), "m", "P2 orbit's step width W; < 0: the blended gait's");
+  c.number("stepping.filter_time", &C::step_filter_time, nonNegative(), "s",
+           "time constant of the step-length low-pass (restarted each step); 0: off");
+  c.number("stepping.x_max", &C::step_x_max, positive(), "m", "bound on the sagittal step ℓ_x, either way");
+  c.number("stepping.y_min", &C::step_y_min, Range::atLeast(-0.1), "m",
+           "the swing foot lands at least this far to its own side (negative: a crossing step)");
+  c.number("stepping.y_max", &C::step_y_max, Range::any(), "m", "... and at most this far (> y_min)");
+  c.number("stepping.time_adaptation", &C::step_time_adaptation, unit(), "",
            "the H-LIP's T_S follows the measured touchdown phase by this fraction per step; 0: off");
-  c.number("touchdown_height", &C::touchdown_height, nonNegative(), "m",
-           "without contact flags: touchdown when the swing foot is this low and descending");
+  c.number("stepping.integral.gain_x", &C::step_integral_gain, nonNegative(), "m/(m/s)",
+           "sagittal integral action per step on the pre-impact v_x error; 0: off");
+  c.number("stepping.integral.error_max_x", &C::step_integral_error_max, nonNegative(), "m/s", "its error clip");
+  c.number("stepping.integral.max_x", &C::step_integral_max, nonNegative(), "m", "its offset clip");
+  c.number("stepping.integral.gain_y", &C::step_integral_gain_y, nonNegative(), "m/m",
+           "frontal integral action per step on the outward pre-impact COM offset; 0: off");
+  c.number("stepping.integral.error_max_y", &C::step_integral_error_max_y, nonNegative(), "m", "its error clip");
+  c.number("stepping.integral.max_y", &C::step_integral_max_y, nonNegative(), "m", "its offset clip");
 }
 
+// touchdown: the stance switch (stage_touchdown.cpp).
+void touchdownKeys(Schema<C>& c) {
+  c.number("touchdown.min_phase", &C::min_phase, Range{0, 1, true, true, ""}, "", "a touchdown is accepted from this τ on");
+  c.number("touchdown.max_phase", &C::max_phase, Range::atLeast(1), "", "time fallback: the stance switches at this τ");
+  c.number("touchdown.height", &C::touchdown_height, nonNegative(), "m",
+           "without contact flags: touchdown when the swing foot is this low above the stance foot and descending");
+  c.number("touchdown.height_transition.com_phase", &C::height_transition_com_phase, Range::between(0, 1.5), "",
+           "uneven ground: the COM height reference's jump at a touchdown is faded out by this τ; 0: off");
+  c.number("touchdown.height_transition.swing_phase", &C::height_transition_swing_phase, unit(), "",
+           "... and the swing height reference's by this τ; 0: off");
+  c.number("touchdown.height_transition.max", &C::height_transition_max, nonNegative(), "m", "jumps clipped to this");
+}
+
+// swing: the swing foot's reference and the swing leg's joints (stage_swing_foot.cpp,
+// stage_joint_targets.cpp).
 void swingKeys(Schema<C>& c) {
-  c.number("swing_xy_end_phase", &C::swing_xy_end_phase, Range{0, 1, true, false, ""}, "",
-           "swing x/y reach the step at this τ");
-  c.number("swing_z_offset", &C::swing_z_offset, Range::any(), "m", "added to the gait's swing_z");
-  c.number("swing_z_end_offset", &C::swing_z_end_offset, Range::any(), "m", "added to swing_z in proportion to τ");
-  c.number("swing_z_clearance", &C::swing_z_clearance, nonNegative(), "m", "extra swing height 16 τ² (1 − τ)² · this");
-  c.number("swing_z_descent_speed", &C::swing_z_descent_speed, nonNegative(), "m/s",
-           "after τ = 1 without touchdown the swing foot keeps descending at this speed");
-  c.number("swing_z_hold_gain", &C::swing_z_hold_gain, nonNegative(), "m/m",
-           "touchdown hold: raise a foot still far from its step by this times the distance; 0: off");
-  c.number("swing_z_hold_deadband", &C::swing_z_hold_deadband, nonNegative(), "m", "its deadband");
-  c.number("swing_z_hold_start", &C::swing_z_hold_start, Range{0, 1, false, true, ""}, "", "τ from which it ramps in");
-  c.number("swing_z_hold_max", &C::swing_z_hold_max, nonNegative(), "m", "its largest lift");
-  c.number("torso_pitch_offset", &C::torso_pitch_offset, Range::any(), "rad", "added to the gait's torso_pitch");
-  c.number("height_transition_com_phase", &C::height_transition_com_phase, Range::between(0, 1.5), "",
-           "a change of stance level: the COM height jump is faded out by this τ; 0: off");
-  c.number("height_transition_swing_phase", &C::height_transition_swing_phase, unit(), "",
-           "... and the swing height's by this τ; 0: off");
-  c.number("height_transition_max", &C::height_transition_max, nonNegative(), "m", "jumps clipped to this");
-}
-
-void yawKeys(Schema<C>& c) {
-  c.number("stance_yaw_feedback", &C::stance_yaw_feedback, unit(), "",
-           "0: the stance hip yaw holds its touchdown angle; 1: it servos the torso yaw");
-  c.number("swing_yaw_feedback", &C::swing_yaw_feedback, unit(), "", "0: swing hip yaw relative to the torso; 1: world");
-  c.number("arm_yaw_gain", &C::arm_yaw_gain, Range::any(), "rad/rad", "differential arm swing against the torso yaw error");
-  c.text("arm_yaw_joint", &C::arm_yaw_joint, {}, "the arm joint (suffix) of arm_yaw_gain");
-  c.number("heading_follow", &C::heading_follow, nonNegative(), "1/s", "the heading frame follows the torso yaw at this rate; 0: off");
-  c.number("heading_follow_deadband", &C::heading_follow_deadband, nonNegative(), "rad", "only the yaw error beyond this");
-  c.number("course_hold", &C::course_hold, nonNegative(), "1/s", "a heading off the commanded course turns back at this rate; 0: off");
-  c.number("yaw_rate_max", &C::yaw_rate_max, positive(), "rad/s", "|commanded yaw rate| bound");
-  c.number("vy_max", &C::vy_max, nonNegative(), "m/s", "|commanded v_y| bound");
-}
-
-void jointKeys(Schema<C>& c) {
-  c.integer("ik_iterations", &C::ik_iterations, Range::between(1, 50, "Newton iterations per tick"), "",
-            "IK iterations per tick (from the measured q)");
-  c.number("ik_damping", &C::ik_damping, nonNegative(), "", "μ of the IK's damped least squares");
-  c.text("swing_leg_ik", &C::swing_leg_ik, {"whole_body", "measured_base", "measured_tilt", "measured_roll"},
-         "swing leg joints from the whole-body IK, or re-solved from the measured base");
-  c.custom("swing_leg_measured_axes", "[3 numbers]", "any", "", "per heading axis: 1 the planned target, 0 the whole-body one",
+  c.number("swing.z_offset", &C::swing_z_offset, Range::any(), "m", "added to the gait's swing_z");
+  c.number("swing.z_end_offset", &C::swing_z_end_offset, Range::any(), "m",
+           "added to swing_z in proportion to τ (this value at τ = 1)");
+  c.number("swing.clearance", &C::swing_z_clearance, nonNegative(), "m", "extra swing height 16 τ² (1 − τ)² · this");
+  c.number("swing.descent_speed", &C::swing_z_descent_speed, nonNegative(), "m/s",
+           "after τ = 1 without a touchdown the swing foot keeps descending at this speed (a step down)");
+  c.number("swing.hold.gain", &C::swing_z_hold_gain, nonNegative(), "m/m",
+           "touchdown hold: a foot still far from its step is raised by this times the distance; 0: off");
+  c.number("swing.hold.deadband", &C::swing_z_hold_deadband, nonNegative(), "m", "... beyond this distance");
+  c.number("swing.hold.start", &C::swing_z_hold_start, Range{0, 1, false, true, ""}, "",
+           "... ramped in from this τ to the end of the swing x/y");
+  c.number("swing.hold.max", &C::swing_z_hold_max, nonNegative(), "m", "... by at most this");
+  c.text("swing.leg_ik", &C::swing_leg_ik, {"whole_body", "measured_base"},
+         "the swing leg's joint targets: from the whole-body IK, or re-solved from the measured base");
+  c.custom("swing.measured_axes", "[3 numbers]", "any", "",
+           "measured_base: per heading axis, 1 the planned target, 0 where the whole-body targets put the foot",
            [](C& x, const YAML::Node& n, const Where& at) {
              const auto v = yaml::numbers(n, at, 3);
              x.swing_leg_measured_axes = {v[0], v[1], v[2]};
@@ -159,22 +123,81 @@ void jointKeys(Schema<C>& c) {
              const auto& a = x.swing_leg_measured_axes;
              return "[" + yaml::formatNumber(a[0]) + ", " + yaml::formatNumber(a[1]) + ", " + yaml::formatNumber(a[2]) + "]";
            });
-  c.number("swing_leg_yaw_follow", &C::swing_leg_yaw_follow, Range::any(), "",
-           "the swing target turned about the stance foot by this fraction of the torso yaw error");
-  c.number("swing_leg_yaw_deadband", &C::swing_leg_yaw_deadband, Range::any(), "rad", "only the yaw error beyond this");
-  c.number("swing_leg_yaw_turn_rate", &C::swing_leg_yaw_turn_rate, positive(), "rad/s",
-           "the deadband shrinks as deadband / (1 + |ψ̇_cmd| / this)");
-  gainMap(c, "stance_gains", &C::stance_gains, "joint PD gains of the stance leg, by joint suffix");
-  gainMap(c, "swing_gains", &C::swing_gains, "joint PD gains of the swing leg, by joint suffix");
-  c.custom("default_gain", "[kp, kd]", ">= 0", "N m/rad, N m s/rad", "joints not listed",
+  c.number("swing.yaw_follow", &C::swing_leg_yaw_follow, Range::any(), "",
+           "measured_base: the target turned about the stance foot by this fraction of the torso yaw error");
+  c.number("swing.yaw_deadband", &C::swing_leg_yaw_deadband, Range::any(), "rad", "... beyond this");
+  c.number("swing.yaw_turn_rate", &C::swing_leg_yaw_turn_rate, positive(), "rad/s",
+           "... a deadband that shrinks as deadband / (1 + abs(ψ̇_cmd) / this)");
+}
+
+// heading: the heading frame and the command's bounds (stage_heading.cpp).
+void headingKeys(Schema<C>& c) {
+  c.number("heading.yaw_rate_max", &C::yaw_rate_max, positive(), "rad/s", "bound on the commanded yaw rate, either way");
+  c.number("heading.vy_max", &C::vy_max, nonNegative(), "m/s", "bound on the commanded v_y, either way");
+  c.number("heading.follow.rate", &C::heading_follow, nonNegative(), "1/s",
+           "the heading frame follows the torso yaw at this rate; 0: off");
+  c.number("heading.follow.deadband", &C::heading_follow_deadband, nonNegative(), "rad", "... beyond this yaw error");
+  c.number("heading.course_hold", &C::course_hold, nonNegative(), "1/s",
+           "a heading off the commanded course (the integral of the yaw rate command) turns back at this rate; 0: off");
+}
+
+// yaw: the torso's yaw through the arms (stage_task_targets.cpp).
+void yawKeys(Schema<C>& c) {
+  c.number("yaw.arm_gain", &C::arm_yaw_gain, Range::any(), "rad/rad",
+           "differential arm swing against the torso's yaw error (its reaction yaws the torso back)");
+  c.text("yaw.arm_joint", &C::arm_yaw_joint, {}, "the arm joint (name suffix) of yaw.arm_gain");
+}
+
+// joints: the IK and the joint PD (stage_joint_targets.cpp, stage_torques.cpp).
+void jointKeys(Schema<C>& c) {
+  c.integer("joints.ik_iterations", &C::ik_iterations, Range::between(1, 50, "Newton iterations per tick"), "",
+            "IK iterations per tick, from the measured q");
+  c.number("joints.ik_damping", &C::ik_damping, nonNegative(), "", "μ of the IK's damped least squares");
+  gainMap(c, "joints.stance_gains", &C::stance_gains, "joint PD gains of the stance leg, by joint-name suffix");
+  gainMap(c, "joints.swing_gains", &C::swing_gains, "joint PD gains of the swing leg, by joint-name suffix");
+  c.custom("joints.default_gain", "[kp, kd]", ">= 0", "N m/rad, N m s/rad", "joints not listed (arms)",
            [](C& x, const YAML::Node& n, const Where& at) { x.default_gain = readGain(n, at); },
            [](const C& x) { return showGain(x.default_gain); },
            [](const C& x, const Where& at) {
              if (!(x.default_gain.kp >= 0 && x.default_gain.kd >= 0)) at.fail("expected gains >= 0, got " + showGain(x.default_gain));
            });
-  c.flag("gravity_compensation", &C::gravity_compensation, "add G(q) with the stance foot carrying the weight");
-  c.number("torque_limit", &C::torque_limit, Range::any(), "N m", "torque bound; < 0: the model's");
-  c.number("safe_damping", &C::safe_damping, nonNegative(), "N m s/rad", "safe stop: τ = −safe_damping q̇");
+  c.flag("joints.gravity_compensation", &C::gravity_compensation, "add G(q) with the stance foot carrying the weight");
+  c.number("joints.torque_limit", &C::torque_limit, Range::any(), "N m", "torque bound; < 0: the model's");
+  c.number("joints.safe_damping", &C::safe_damping, nonNegative(), "N m s/rad", "safe stop: τ = −safe_damping q̇");
+}
+
+// The flat keys of before: refused, naming the key that replaces them.
+void oldKeys(Schema<C>& c) {
+  const char* const renames[][2] = {
+      {"gain_scale_x", "stepping.gain_scale_x"}, {"gain_scale_y", "stepping.gain_scale_y"},
+      {"step_width", "stepping.width"}, {"step_filter_time", "stepping.filter_time"}, {"step_x_max", "stepping.x_max"},
+      {"step_y_min", "stepping.y_min"}, {"step_y_max", "stepping.y_max"},
+      {"step_time_adaptation", "stepping.time_adaptation"}, {"step_integral_gain", "stepping.integral.gain_x"},
+      {"step_integral_error_max", "stepping.integral.error_max_x"}, {"step_integral_max", "stepping.integral.max_x"},
+      {"step_integral_gain_y", "stepping.integral.gain_y"}, {"step_integral_error_max_y", "stepping.integral.error_max_y"},
+      {"step_integral_max_y", "stepping.integral.max_y"}, {"min_phase", "touchdown.min_phase"},
+      {"max_phase", "touchdown.max_phase"}, {"touchdown_height", "touchdown.height"},
+      {"height_transition_com_phase", "touchdown.height_transition.com_phase"},
+      {"height_transition_swing_phase", "touchdown.height_transition.swing_phase"},
+      {"height_transition_max", "touchdown.height_transition.max"}, {"swing_z_offset", "swing.z_offset"},
+      {"swing_z_end_offset", "swing.z_end_offset"}, {"swing_z_clearance", "swing.clearance"},
+      {"swing_z_descent_speed", "swing.descent_speed"}, {"swing_z_hold_gain", "swing.hold.gain"},
+      {"swing_z_hold_deadband", "swing.hold.deadband"}, {"swing_z_hold_start", "swing.hold.start"},
+      {"swing_z_hold_max", "swing.hold.max"}, {"swing_leg_ik", "swing.leg_ik"},
+      {"swing_leg_measured_axes", "swing.measured_axes"}, {"swing_leg_yaw_follow", "swing.yaw_follow"},
+      {"swing_leg_yaw_deadband", "swing.yaw_deadband"}, {"swing_leg_yaw_turn_rate", "swing.yaw_turn_rate"},
+      {"yaw_rate_max", "heading.yaw_rate_max"}, {"vy_max", "heading.vy_max"}, {"heading_follow", "heading.follow.rate"},
+      {"heading_follow_deadband", "heading.follow.deadband"}, {"course_hold", "heading.course_hold"},
+      {"arm_yaw_gain", "yaw.arm_gain"}, {"arm_yaw_joint", "yaw.arm_joint"}, {"ik_iterations", "joints.ik_iterations"},
+      {"ik_damping", "joints.ik_damping"}, {"stance_gains", "joints.stance_gains"}, {"swing_gains", "joints.swing_gains"},
+      {"default_gain", "joints.default_gain"}, {"gravity_compensation", "joints.gravity_compensation"},
+      {"torque_limit", "joints.torque_limit"}, {"safe_damping", "joints.safe_damping"}};
+  for (const auto& r : renames) c.renamed(r[0], r[1]);
+  // Options that no bundled file used and that did not help where measured (docs/results.md).
+  for (const char* k : {"gain", "lqr", "hlip_velocity", "com_height_for_hlip", "step_freeze_phase", "torso_pitch_offset",
+                        "stance_yaw_feedback", "swing_yaw_feedback", "swing_xy_end_phase"}) {
+    c.removed(k);
+  }
 }
 
 }  // namespace
@@ -183,10 +206,12 @@ const Schema<ControllerConfig>& controllerSchema() {
   static const Schema<C> s = [] {
     Schema<C> c("controller");
     steppingKeys(c);
-    timingKeys(c);
+    touchdownKeys(c);
     swingKeys(c);
+    headingKeys(c);
     yawKeys(c);
     jointKeys(c);
+    oldKeys(c);
     return c;
   }();
   return s;
@@ -195,7 +220,7 @@ const Schema<ControllerConfig>& controllerSchema() {
 void ControllerConfig::validate() const {
   const Where at{"controller config", ""};
   controllerSchema().check(*this, at);
-  if (!(step_y_max > step_y_min)) (at / "step_y_max").fail("expected a number > step_y_min, got " + yaml::formatNumber(step_y_max));
+  if (!(step_y_max > step_y_min)) (at / "stepping.y_max").fail("expected a number > stepping.y_min, got " + yaml::formatNumber(step_y_max));
 }
 
 ControllerConfig defaultControllerConfig() { return ControllerConfig{}; }

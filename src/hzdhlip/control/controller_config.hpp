@@ -1,6 +1,7 @@
-// Controller settings: gains, step-width, step-length filter and bounds, IK, touchdown.
-// Read from YAML (data/control/adam.yaml is the bundled default); every key is documented
-// in docs/controller.md. Units: m, s, rad, N m.
+// Controller settings, one field per key of the settings file. In the file the keys are
+// nested by the stage they configure (stepping, touchdown, swing, heading, yaw, joints: the
+// schema in controller_config.cpp, the table in docs/controller.md). The initialisers are
+// the defaults, tuned for ADAM. Units: m, s, rad, N m.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,10 +25,7 @@ struct JointGain {
 };
 
 struct ControllerConfig {
-  // --- H-LIP stepping (eq:hlip_step_controller) --------------------------------------
-  std::string gain = "deadbeat";      // "deadbeat" or "lqr"
-  Eigen::Matrix2d lqr_Q = Eigen::Matrix2d::Identity();
-  double lqr_R = 1.0;
+  // --- stepping: the H-LIP step law (eq:hlip_step_controller), deadbeat gain ------------
   // Per plane (row 0 sagittal, row 1 frontal), the gain's entries are scaled: K ∘ [s_p, s_v].
   Eigen::Matrix2d gain_scale = (Eigen::Matrix2d() << 1.0, 1.0, 1.15, 0.75).finished();  // frontal: fitted to the lateral push sweep
   double step_width = -1;             // W [m]; < 0: the gait's step_width
@@ -35,12 +33,6 @@ struct ControllerConfig {
   double step_x_max = 0.25;           // |ℓ_x| bound [m]
   double step_y_min = 0.03;           // lateral foot distance bounds: the swing foot lands at
   double step_y_max = 0.45;           //   least / at most this far to its own side [m]
-  double step_freeze_phase = 1.0;     // the step length is held from this phase τ on (1: never)
-  double com_height_for_hlip = -1;    // z0 of the H-LIP [m]; < 0: the gait's z0
-  // The velocity in the H-LIP state z_R: "com" (the COM velocity) or "angular_momentum"
-  // (L / (m H): the angular momentum about the stance foot over mass and COM height, the
-  // ALIP's choice: L̇ = m g x holds exactly for a point foot, whatever the limbs do).
-  std::string hlip_velocity = "com";
   // Integral action on the sagittal step law: at every touchdown the step offset grows by
   // step_integral_gain · (actual − nominal pre-impact velocity), the error clipped to ±step_integral_error_max and
   // the offset to ±step_integral_max; ℓ_R gets the offset added. It removes the steady
@@ -55,18 +47,17 @@ struct ControllerConfig {
   double step_integral_gain_y = 0.1;      // [m per m, per step]
   double step_integral_error_max_y = 0.03;  // [m]
   double step_integral_max_y = 0.03;      // [m]
-  // --- Timing and touchdown --------------------------------------------------------------
+  // --- touchdown -----------------------------------------------------------------------
   double min_phase = 0.75;            // touchdown accepted only for τ ≥ min_phase
   double max_phase = 1.25;            // time-based fallback: switch stance at τ ≥ max_phase
   // Step-time adaptation: the H-LIP's T_S is the blended gait's period times a running
   // estimate of the phase τ at which the swing foot actually lands (updated at every
   // contact touchdown by this fraction of the difference; 0: off, T_S = the gait's period).
-  // The swing x/y then end at that phase too (or at swing_xy_end_phase, if earlier).
+  // The swing x/y then end at that phase too (if earlier than τ = 1).
   double step_time_adaptation = 0.3;  // filter gain per step, in [0, 1]
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]
-  // --- Outputs ---------------------------------------------------------------------------
-  double swing_xy_end_phase = 1.0;    // swing x/y reach the step at this τ (eqs run on τ / this)
+  // --- swing ---------------------------------------------------------------------------
   double swing_z_offset = 0.0;        // added to the gait's swing_z (negative: land earlier) [m]
   double swing_z_end_offset = -0.004; // added to swing_z in proportion to τ (the value at τ = 1) [m]
   double swing_z_clearance = 0.0;     // extra swing height 16 τ² (1 − τ)² · this (peak at τ = ½) [m]
@@ -80,7 +71,6 @@ struct ControllerConfig {
   double swing_z_hold_deadband = 0.02;  // [m]
   double swing_z_hold_start = 0.5;    // τ from which the hold ramps in (full at swing x/y's end)
   double swing_z_hold_max = 0.05;     // [m]
-  double torso_pitch_offset = 0.0;    // added to the gait's torso_pitch [rad]
   // Height transition at touchdown (uneven ground): the gait's COM height and swing height
   // are relative to the stance foot, so a touchdown on a foot higher or lower than the last
   // one makes both references jump. With these > 0 the jump is carried over and blended out
@@ -88,16 +78,11 @@ struct ControllerConfig {
   double height_transition_com_phase = 0.0;    // COM height reference, blended out by this τ
   double height_transition_swing_phase = 0.0;  // swing foot height reference, by this τ
   double height_transition_max = 0.15;         // jumps larger than this are clipped [m]
-  // --- Torso yaw (point feet: the stance foot barely resists yaw) -----------------------
-  double stance_yaw_feedback = 0.0;   // 0: the stance hip yaw holds its touchdown angle (minus
-                                      //   the heading's turn); 1: it holds the stance leg's world
-                                      //   yaw and servos the torso yaw to the heading
-  double swing_yaw_feedback = 0.0;    // 0: swing hip yaw relative to the torso; 1: the swing
-                                      //   leg's world yaw follows the heading
+  // --- yaw (point feet: the stance foot barely resists yaw) ----------------------------
   double arm_yaw_gain = 3.0;          // differential arm swing against the torso yaw error:
                                       //   left/right `arm_yaw_joint` target ± gain · yaw error [rad/rad]
   std::string arm_yaw_joint = "shoulder_pitch";
-  // --- Inverse kinematics ----------------------------------------------------------------
+  // --- joints: inverse kinematics -------------------------------------------------------
   int ik_iterations = 2;              // Newton iterations per tick (from the measured q)
   double ik_damping = 1e-3;           // μ of the damped least squares
   // Swing-leg joint targets: "whole_body" (from the whole-body IK, which assumes the torso
@@ -112,8 +97,8 @@ struct ControllerConfig {
   double swing_leg_yaw_deadband = 0.2;  // [rad]: only the yaw error beyond it is followed;
   double swing_leg_yaw_turn_rate = 0.02;  // [rad/s]: the deadband shrinks as deadband / (1 + |ψ̇_cmd| / this)
   double swing_leg_yaw_follow = 1.0;  // the swing target turned about the stance foot by this
-                                      //   fraction of the torso's yaw error (measured_* modes)
-  // --- Joint PD + feedforward ------------------------------------------------------------
+                                      //   fraction of the torso's yaw error (measured_base)
+  // --- joints: PD + feedforward -----------------------------------------------------------
   // Gains by joint-name suffix (the part after left_/right_), separately for the stance
   // and the swing leg where that matters; joints not listed use `default_gain`.
   std::map<std::string, JointGain> stance_gains{
@@ -124,7 +109,7 @@ struct ControllerConfig {
   bool gravity_compensation = true;   // add G(q) with the stance foot carrying the weight
   double torque_limit = -1;           // [N m]; < 0: the model's actuator bounds
   double safe_damping = 1.0;          // safe stop: τ = −safe_damping q̇ [N m s / rad]
-  // --- Command ---------------------------------------------------------------------------
+  // --- heading: the heading frame and the command's bounds -------------------------------
   double heading_follow = 0.0;        // rate at which the heading frame follows the torso yaw [1/s]; 0: off
   double heading_follow_deadband = 0.0;  // only the torso yaw error beyond this is followed [rad]
   double course_hold = 0.0;           // a heading that drifted off the course (the integral of the

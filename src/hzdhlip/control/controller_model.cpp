@@ -57,7 +57,6 @@ std::vector<std::string> buildJointOutputs(ControllerModel& M) {
 // Per gait: the output indices (the library loader checked that all gaits have the same
 // outputs) and the H-LIP gain for its T_S and z0, checked for stability.
 void buildGaitInfo(ControllerModel& M, const std::vector<std::string>& joint_names) {
-  const ControllerConfig& cfg = M.cfg;
   for (const Gait& g : M.lib.gaits) {
     ControllerModel::GaitInfo gi;
     for (int k = 0; k < kNumStd; ++k) {
@@ -73,14 +72,14 @@ void buildGaitInfo(ControllerModel& M, const std::vector<std::string>& joint_nam
       gi.joint_out.push_back(static_cast<int>(o - g.outputs.data()));
     }
     HlipParams hp;
-    hp.z0 = cfg.com_height_for_hlip > 0 ? cfg.com_height_for_hlip : g.z0;
+    hp.z0 = g.z0;
     hp.t_ssp = g.period;
     hp.t_dsp = 0;
     const Hlip hl(hp);
-    gi.K = cfg.gain == "lqr" ? hl.lqrGain(cfg.lqr_Q, cfg.lqr_R) : hl.deadbeatGain();
+    gi.K = hl.deadbeatGain();
     const Eigen::Vector2d eig = hl.closedLoopEigenvalues(gi.K);
     if (!(eig.maxCoeff() < 1.0 - 1e-9)) {
-      throw InputError("Controller: the " + cfg.gain + " gain for the gait at vx = " + std::to_string(g.vx) +
+      throw InputError("Controller: the deadbeat gain for the gait at vx = " + std::to_string(g.vx) +
                        " does not stabilise the H-LIP: |eig(A + B K)| = " + std::to_string(eig.maxCoeff()));
     }
     M.info.push_back(std::move(gi));
@@ -144,11 +143,7 @@ void buildActuators(ControllerModel& M) {
 // the floating base, less the joint tasks (the hip yaw keeps its own target).
 void buildSwingLegs(ControllerModel& M) {
   const ControllerConfig& cfg = M.cfg;
-  M.swing_from_base = cfg.swing_leg_ik != "whole_body";
-  const bool tilt_only = cfg.swing_leg_ik == "measured_tilt", roll_only = cfg.swing_leg_ik == "measured_roll";
-  M.swing_measured_axis[0] = true;
-  M.swing_measured_axis[1] = !roll_only;
-  M.swing_measured_axis[2] = !tilt_only && !roll_only;
+  M.swing_from_base = cfg.swing_leg_ik == "measured_base";
   for (int side = 0; side < 2; ++side) {
     M.swing_leg[side].clear();
     for (int i = M.foot[1 - side]->link; i >= 0; i = M.model.links[i].parent) {
@@ -159,9 +154,9 @@ void buildSwingLegs(ControllerModel& M) {
       if (!task) M.swing_leg[side].push_back(c);
     }
     if (M.swing_from_base && M.swing_leg[side].size() < 3) {
-      throw InputError("Controller: swing_leg_ik: " + cfg.swing_leg_ik + " needs at least 3 joints besides the joint " +
+      throw InputError("Controller: swing.leg_ik: " + cfg.swing_leg_ik + " needs at least 3 joints besides the joint " +
                        "tasks between the " + std::string(side == 0 ? "right" : "left") + " foot and the base; the model has " +
-                       std::to_string(M.swing_leg[side].size()) + " (use swing_leg_ik: whole_body)");
+                       std::to_string(M.swing_leg[side].size()) + " (use swing.leg_ik: whole_body)");
     }
   }
 }
@@ -172,8 +167,7 @@ ControllerModel::ControllerModel(const dyn::Model& m, const RobotConfig& r, cons
                                  const ControllerConfig& c)
     : model(m), robot(r), lib(l), cfg(c) {
   cfg.validate();
-  use_momentum = cfg.hlip_velocity == "angular_momentum";
-  retime_gain = cfg.step_time_adaptation > 0 && cfg.gain == "deadbeat";
+  retime_gain = cfg.step_time_adaptation > 0;
   n = model.n;
   nu = model.nu;
   if (lib.gaits.empty()) throw InputError("Controller: the gait library is empty");

@@ -39,7 +39,6 @@ struct ControllerModel {
   GaitLibrary lib;
   ControllerConfig cfg;
   int n = 0, nu = 0, base = 0;  // coordinates, actuators, q index of the floating base's x
-  bool use_momentum = false;    // cfg.hlip_velocity == "angular_momentum"
   bool retime_gain = false;     // deadbeat gain recomputed for the adapted step time
 
   // Per library gait: index of each output (−1: absent), and the H-LIP gains.
@@ -74,11 +73,10 @@ struct ControllerModel {
   std::vector<JointGain> act_gain[2];
   Eigen::VectorXd tau_max;
 
-  // Swing-leg re-solve from the measured base (swing_leg_ik: measured_base): per stance
+  // Swing-leg re-solve from the measured base (swing.leg_ik: measured_base): per stance
   // side, the swing leg's coordinates that are not joint tasks of their own.
   bool swing_from_base = false;
   std::vector<int> swing_leg[2];
-  bool swing_measured_axis[3] = {true, true, true};  // base roll, pitch, yaw taken as measured
 };
 
 // A jump carried over at τ = 0 and faded out by smoothstep over τ ∈ [0, phase]: its value

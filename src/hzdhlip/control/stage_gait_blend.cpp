@@ -49,7 +49,6 @@ void stageGaitBlend(const ControllerModel& m, ControllerData& d) {
   st.command_clamped = clamped;
   st.period = d.tick.T;
   if (m.cfg.step_width >= 0) d.tick.width = m.cfg.step_width;
-  if (m.cfg.com_height_for_hlip > 0) d.tick.z0 = m.cfg.com_height_for_hlip;
 }
 
 }  // namespace hzdhlip::control

@@ -1,8 +1,8 @@
 // Controller stage: the heading frame. Its yaw ψ_h integrates the commanded yaw rate,
-//   ψ_h ← ψ_h + ψ̇_cmd dt,   |ψ̇_cmd| ≤ yaw_rate_max,  |v_y| ≤ vy_max,
+//   ψ_h ← ψ_h + ψ̇_cmd dt,   |ψ̇_cmd| ≤ heading.yaw_rate_max,  |v_y| ≤ heading.vy_max,
 // with two optional corrections for yaw the point feet cannot undo:
-//   course hold:    ψ̇_cmd += course_hold · wrap(course − ψ_h),  course = ∫ ψ̇_cmd dt
-//   heading follow: ψ_h += min(1, heading_follow dt) · dead(wrap(ψ_torso − ψ_h), deadband)
+//   course hold:    ψ̇_cmd += heading.course_hold · wrap(course − ψ_h),  course = ∫ ψ̇_cmd dt
+//   heading follow: ψ_h += min(1, heading.follow.rate dt) · dead(wrap(ψ_torso − ψ_h), deadband)
 // so that a yaw disturbance becomes a new walking direction that is then turned back.
 #include <algorithm>
 #include <cmath>

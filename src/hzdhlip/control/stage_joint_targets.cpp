@@ -1,11 +1,11 @@
 // Controller stage: joint targets. The whole-body IK (ik.hpp) solves the task targets from
 // the measured q (ik_iterations damped Newton steps), then J⁺ ẏ_d gives the rates.
-// With swing_leg_ik: measured_base the swing leg's joints are re-solved so that the foot
+// With swing.leg_ik: measured_base the swing leg's joints are re-solved so that the foot
 // meets its target from the measured base pose (the whole-body IK assumes the torso at its
-// target), per heading-frame axis w ∈ swing_leg_measured_axes between the two:
+// target), per heading-frame axis w ∈ swing.measured_axes between the two:
 //   p* = p_wb + W (p_plan − p_wb),  W = R_h diag(w) R_hᵀ
 // by damped least squares on the leg joints, Δq = Jᵀ (J Jᵀ + μ² I)⁻¹ e, and the rate
-// likewise. The target is first turned about the stance foot by swing_leg_yaw_follow times
+// likewise. The target is first turned about the stance foot by swing.yaw_follow times
 // the torso's yaw error beyond a deadband that shrinks while turning.
 #include <cmath>
 
@@ -24,13 +24,11 @@ Eigen::Matrix3d swingLegPosition(const ControllerModel& m, ControllerData& d, co
   Eigen::VectorXd& step = d.leg_step[side];
   const dyn::Frame& fsw = *m.foot[1 - side];
   const dyn::Frame& fst = *m.foot[side];
-  // Measured configuration; the swing leg's joints (and the joint tasks) from the whole-body
-  // IK, and so are the base angles that are not taken as measured.
+  // Measured configuration; the swing leg's joints (and the joint tasks) from the whole-body IK.
   d.q_sw = s.q;
   for (const auto& t : m.tasks[side]) d.q_sw[t.coord] = d.q_ik[t.coord];
   for (int c : leg) d.q_sw[c] = d.q_ik[c];
-  for (int k = 0; k < 3; ++k) if (!m.swing_measured_axis[k]) d.q_sw[m.base + 3 + k] = d.q_ik[m.base + 3 + k];
-  // The target relative to the stance foot (which moves if a base angle was replaced).
+  // The target relative to the stance foot.
   dyn::forwardKinematics(m.model, d.kin, d.q_sw);
   const Eigen::Vector3d p_wb = dyn::framePosition(d.kin, fsw);
   const Eigen::Vector3d p_plan = p_d + dyn::framePosition(d.kin, fst) - d.st.stance_foot;
@@ -54,8 +52,8 @@ Eigen::Matrix3d swingLegPosition(const ControllerModel& m, ControllerData& d, co
 }
 
 // Rates: the swing foot's rate relative to the stance foot is the planned one v_d, with the
-// other coordinates' rates measured (the replaced base angles and the joint tasks: the
-// whole-body IK's rates); the leg's rates change least from the whole-body ones.
+// other coordinates' rates measured (the joint tasks: the whole-body IK's rates); the leg's
+// rates change least from the whole-body ones.
 void swingLegRate(const ControllerModel& m, ControllerData& d, const RobotState& s, int side,
                   const Eigen::Vector3d& v_d, const Eigen::Matrix3d& W) {
   const std::vector<int>& leg = m.swing_leg[side];
@@ -71,7 +69,6 @@ void swingLegRate(const ControllerModel& m, ControllerData& d, const RobotState&
   dyn::frameJacobian(m.model, d.kin, fst, d.J_st2, d.Jr);
   d.qd_sw = s.qd;
   for (const auto& t : m.tasks[side]) d.qd_sw[t.coord] = d.qd_ik[t.coord];
-  for (int k = 0; k < 3; ++k) if (!m.swing_measured_axis[k]) d.qd_sw[m.base + 3 + k] = d.qd_ik[m.base + 3 + k];
   for (int k = 0; k < nl; ++k) rate_wb[k] = d.qd_ik[leg[k]];
   for (int c : leg) d.qd_sw[c] = 0.0;
   const Eigen::Vector3d v_rel = (d.Jst - d.J_st2) * d.qd_sw;

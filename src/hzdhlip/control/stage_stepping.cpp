@@ -3,11 +3,11 @@
 // v_y and width W), with z_R⁻ the robot's state predicted to the end of the step by the
 // H-LIP's closed form over the remaining time T_S − (t − t_step_start):
 //   ℓ_R = ℓ_H + K (z_R⁻ − z_H⁻) + b_d                         (eq:hlip_step_controller)
-// K the blended gain with its entries scaled by gain_scale (deadbeat re-computed for the
+// K the blended deadbeat gain with its entries scaled by stepping.gain_scale_x/_y (re-computed for the
 // adapted step time T_S · τ_td), b_d the integral offsets (stage_touchdown.cpp). Then
-//   low-pass  ℓ ← ℓ + dt / (step_filter_time + dt) · (ℓ_R − ℓ)   (restarted each step,
-//             held from step_freeze_phase on)
-//   bounds    |ℓ_x| ≤ step_x_max,  the foot lands on its own side: ±ℓ_y ∈ [step_y_min, step_y_max].
+//   low-pass  ℓ ← ℓ + dt / (filter_time + dt) · (ℓ_R − ℓ)   (restarted each step, held
+//             after τ = 1)
+//   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max].
 #include <algorithm>
 
 #include "hzdhlip/control/controller_stages.hpp"
@@ -56,9 +56,9 @@ void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState
   const double alpha = cfg.step_filter_time > 0 ? k.dt / (cfg.step_filter_time + k.dt) : 1.0;
   if (d.new_step) {
     st.step = st.step_raw;
-  } else if (k.tau < cfg.step_freeze_phase) {
+  } else if (k.tau < 1.0) {
     st.step += alpha * (st.step_raw - st.step);
-  }  // else: held for the rest of the step
+  }  // else: held after the nominal end of the step
   d.new_step = false;
   st.step.x() = std::clamp(st.step.x(), -cfg.step_x_max, cfg.step_x_max);
   // The swing foot lands on its own side: y·mir ∈ [−max, −min] in left stance (mir = 1).

@@ -1,11 +1,11 @@
 // Controller stage: the swing foot's reference, heading frame, relative to the stance foot.
 // Horizontal (swing_foot.hpp): p_x(τ), p_y(τ) from the gait's b_x, b_y and the step ℓ
-//   (eq:swf_x_ref_theory, eq:swf_y_ref_theory), on the faster phase τ / swing_xy_end_phase
-//   so that a slightly early touchdown still lands on the step.
+//   (eq:swf_x_ref_theory, eq:swf_y_ref_theory); with step-time adaptation on the faster
+//   phase τ / τ_td, so that the foot reaches its step by the expected touchdown.
 // Height: the gait's swing_z plus
-//   swing_z_offset + swing_z_end_offset · τ + swing_z_clearance · 16 τ² (1 − τ)²
-//   − swing_z_descent_speed · (τ − 1) T_S after τ = 1 (a step down),
-//   + the touchdown hold min(hold_max, hold_gain · (|ℓ − p_sw| − hold_deadband)) · smoothstep
+//   swing.z_offset + swing.z_end_offset · τ + swing.clearance · 16 τ² (1 − τ)²
+//   − swing.descent_speed · (τ − 1) T_S after τ = 1 (a step down),
+//   + the touchdown hold min(hold.max, hold.gain · (|ℓ − p_sw| − hold.deadband)) · smoothstep
 //   + the height transition's fade of the start height (stage_touchdown.cpp).
 #include <algorithm>
 
@@ -33,7 +33,7 @@ void stageSwingFoot(const ControllerModel& m, ControllerData& d) {
   const double tau = k.tau, T = k.T;
   const double tc = std::clamp(tau, 0.0, 1.0);
   k.tc = tc;
-  k.xy_end = cfg.step_time_adaptation > 0 ? std::min(cfg.swing_xy_end_phase, st.touchdown_phase) : cfg.swing_xy_end_phase;
+  k.xy_end = cfg.step_time_adaptation > 0 ? std::min(1.0, st.touchdown_phase) : 1.0;
   k.txy = std::clamp(tau / k.xy_end, 0.0, 1.0);
   k.txy_rate = tau < k.xy_end ? 1.0 / k.xy_end : 0.0;
   // (Mirrored coefficients are −b_y, which leaves b̄_y = b_y / b_y(0) unchanged.)

@@ -4,12 +4,11 @@
 //                 its rate R ṗ + ψ̇_cmd ẑ × R p
 //   COM           x, y where they are (not commanded: underactuated); z = p_st,z + com_z(τ),
 //                 plus the height transition's fade (stage_touchdown.cpp)
-//   torso         roll, pitch + torso_pitch_offset, yaw = ψ_h + yaw(τ) (lateral angles
-//                 mirrored in right stance)
+//   torso         roll, pitch, yaw = ψ_h + yaw(τ) (lateral angles mirrored in right stance)
 //   joint tasks   the gait's joint outputs (mirrored in right stance); the hip yaws turn:
 //                 the stance leg keeps its world yaw from touchdown, the swing leg
 //                 pre-rotates by half a step's turn; the arms swing against the torso's
-//                 yaw error (arm_yaw_gain).
+//                 yaw error (yaw.arm_gain).
 #include "hzdhlip/control/controller_stages.hpp"
 
 namespace hzdhlip::control {
@@ -30,8 +29,7 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
   d.have_com_z_ref = true;
   k.yaw_meas = s.q[m.base + 5];
   const double yaw_des = d.st.heading + k.mir * d.out(kYaw, k.tc);
-  tg.torso_rpy = {k.mir * d.out(kRoll, k.tc), d.out(kPitch, k.tc) + m.cfg.torso_pitch_offset,
-                  k.yaw_meas + wrapAngle(yaw_des - k.yaw_meas)};
+  tg.torso_rpy = {k.mir * d.out(kRoll, k.tc), d.out(kPitch, k.tc), k.yaw_meas + wrapAngle(yaw_des - k.yaw_meas)};
 }
 
 void taskRates(ControllerData& d) {
@@ -67,16 +65,15 @@ void jointTasks(const ControllerModel& m, ControllerData& d, const RobotState& s
       vd = sg * d.outDot(kNumStd + jt.slot, tc) / T;
     }
     if (jt.role == 1) {
-      // Stance hip yaw: keep the stance leg's world yaw (blended with the feedback on the
-      // torso's yaw by stance_yaw_feedback).
-      const double kf = cfg.stance_yaw_feedback;
-      v = (1 - kf) * (d.stance_yaw_td - (d.st.heading - d.heading_td)) + kf * (yaw_err + s.q[jt.coord]);
-      vd = (1 - kf) * (-yaw_rate) + kf * (yawd_err + s.qd[jt.coord]);
+      // Stance hip yaw: the stance leg keeps its world yaw from touchdown (its touchdown
+      // angle less the heading's turn since).
+      v = d.stance_yaw_td - (d.st.heading - d.heading_td);
+      vd = -yaw_rate;
     } else if (jt.role == 2) {
       // Swing hip yaw: the swing leg's world yaw follows the heading, pre-rotated by half a
       // step's turn, whatever the torso's yaw error.
-      v += tc * yaw_rate * T / 2 - cfg.swing_yaw_feedback * yaw_err;
-      vd += (tau < 1.0 ? yaw_rate / 2 : 0.0) - cfg.swing_yaw_feedback * yawd_err;
+      v += tc * yaw_rate * T / 2;
+      vd += tau < 1.0 ? yaw_rate / 2 : 0.0;
     }
     // Differential arm swing against the torso's yaw error (reaction torque on the torso).
     v += jt.arm_sign * cfg.arm_yaw_gain * yaw_err;

@@ -2,7 +2,7 @@
 //   τ_ff = G_j − J_st,jᵀ f,   f = argmin |G_b − J_st,bᵀ f|   (base rows b, joint rows j),
 // plus joint PD on the IK targets with the stance or swing leg's gains,
 //   τ_a = clamp((k_p (q_d − q) + k_d (q̇_d − q̇) + τ_ff) / gear, ±τ_max).
-// The safe stop (bad input, latched until reset) applies damping only: τ_a = −safe_damping q̇ / gear.
+// The safe stop (bad input, latched until reset) applies damping only: τ_a = −joints.safe_damping q̇ / gear.
 #include <algorithm>
 #include <cmath>
 

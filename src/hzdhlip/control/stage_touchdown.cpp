@@ -1,11 +1,11 @@
 // Controller stage: the stance switch. With τ = (t − t_step_start) / T_S the gait phase, the
-// stance foot changes when the swing foot touches down at τ ≥ min_phase (contact flag, or
-// without flags: lower than touchdown_height above the stance foot and descending), or at
-// τ ≥ max_phase whatever the contact (time fallback). At a switch the step's book-keeping
+// stance foot changes when the swing foot touches down at τ ≥ touchdown.min_phase (contact flag, or
+// without flags: lower than touchdown.height above the stance foot and descending), or at
+// τ ≥ touchdown.max_phase whatever the contact (time fallback). At a switch the step's book-keeping
 // is done once:
-//   integral action (sagittal)  b_x ← clamp(b_x + k_i,x · clamp(v⁻ − v_H), ±step_integral_max)
-//   integral action (frontal)   b_y ← clamp(b_y − k_i,y · clamp(±(p⁻ − p_H)), ±step_integral_max_y)
-//   step-time adaptation        τ_td ← τ_td + step_time_adaptation · (τ − τ_td)   (contact only)
+//   integral action (sagittal)  b_x ← clamp(b_x + integral.gain_x · clamp(v⁻ − v_H), ±integral.max_x)
+//   integral action (frontal)   b_y ← clamp(b_y − integral.gain_y · clamp(±(p⁻ − p_H)), ±integral.max_y)
+//   step-time adaptation        τ_td ← τ_td + stepping.time_adaptation · (τ − τ_td)   (contact only)
 //   height transition           the COM and swing height references' jumps, faded out later
 #include <algorithm>
 

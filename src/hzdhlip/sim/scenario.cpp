@@ -51,7 +51,7 @@ void readPushes(Scenario& s, const YAML::Node& v, const Where& at) {
 const Schema<Scenario>& pushRecoverySchema() {
   static const Schema<Scenario> s = [] {
     Schema<Scenario> r("push_recovery");
-    r.number("p", &Scenario::push_recovery_p, Range::above(0), "m", "recovered: |pre-impact H-LIP position error| below this");
+    r.number("p", &Scenario::push_recovery_p, Range::above(0), "m", "recovered: the pre-impact H-LIP position error below this");
     r.number("v", &Scenario::push_recovery_v, Range::above(0), "m/s", "... and the velocity error below this, both planes");
     return r;
   }();

@@ -80,6 +80,8 @@ class Schema {
     renames_.push_back({std::move(old_key), std::move(new_key)});
     return *this;
   }
+  // A key that was deleted (an option that did not help where it was measured).
+  Schema& removed(std::string key) { return renamed(std::move(key), ""); }
 
   const std::string& name() const { return name_; }
   const std::vector<Entry>& entries() const { return entries_; }
@@ -126,7 +128,12 @@ class Schema {
       const std::string k = prefix + kv.first.Scalar();
       const yaml::Where w{at.file, at.key.empty() ? kv.first.Scalar() : at.key + "." + kv.first.Scalar()};
       for (const auto& [o, nk] : renames_) {
-        if (o == k) throw InputError(at.file + ": key '" + w.key + "' is now '" + nk + "' (docs/controller.md)");
+        if (o != k) continue;
+        if (nk.empty()) {
+          throw InputError(at.file + ": key '" + w.key + "' was removed: the option did not help where it was " +
+                           "measured (docs/results.md)");
+        }
+        throw InputError(at.file + ": key '" + w.key + "' is now '" + nk + "' (keys nest by stage: docs/controller.md)");
       }
       if (const Entry* e = find(k)) {
         e->read(s, kv.second, w);
