@@ -1,3 +1,5 @@
+// The swing foot's horizontal references from the gait and the H-LIP step (swing_foot.hpp,
+// eq:swf_x_modified .. eq:swf_y_ref_theory).
 #include "hzdhlip/control/swing_foot.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The error-state Kalman filter of the torso (eskf.hpp): IMU propagation, attitude and
+// position corrections.
 #include "hzdhlip/estimation/eskf.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// A scenario's simulated world for any loop (scene_setup.hpp): the scene with its terrain
+// and model mismatch, and its pushes through mjData::xfrc_applied.
 #include "hzdhlip/sim/scene_setup.hpp"
 
 #include "hzdhlip/perturb/perturb.hpp"
