@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "hzdhlip/control/controller_config.hpp"
+#include "hzdhlip/eval/sweep.hpp"
 #include "hzdhlip/estimation/sensor_config.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 #include "hzdhlip/perturb/perturb.hpp"
@@ -132,6 +133,28 @@ TEST(ConfigSchema, ControllerAndRobotFilesRefuseDuplicatesAndBadValues) {
   std::ofstream(f) << "model: x.xml\nmodel: y.xml\n";
   testing::expectInputErrorNaming([&] { loadRobotConfig(f); }, "given twice");
   fs::remove(f);
+}
+
+// The sweep file's reader-level probes of issue 22.
+TEST(ConfigSchema, HostileSweepValuesAreRefusedNamingTheKey) {
+  const std::string base = "scenario: {duration: 1, pushes: [{t: 0.5, force: [1, 0, 0], duration: 0.1}]}\n";
+  std::string many_axes = base + "axes:\n";
+  for (int i = 0; i < 40; ++i) many_axes += "  - {name: a" + std::to_string(i) + ", key: pushes.0.t, values: [0.5, 0.6]}\n";
+  const struct {
+    std::string yaml;
+    const char* needle;
+  } cases[] = {
+      {base + "repeats: 1e9\n", "key 'repeats'"},
+      {"scenario: [1, 2]\n", "key 'scenario'"},
+      {base + "axes: [{key: pushes.99999999999999999999.t, values: [1]}]\n", "not an index"},
+      {base + "repeats: 2\nrepeats: 3\n", "given twice"},
+      {many_axes, "key 'axes'"},
+      {base + "success_steps: 1.5\n", "key 'success_steps'"},
+  };
+  for (const auto& c : cases) {
+    testing::expectInputErrorNaming([&] { eval::parseSweep(c.yaml, "w.yaml", "."); }, c.needle, c.yaml);
+  }
+  EXPECT_NO_THROW(eval::parseSweep(base + "repeats: 2\naxes: [{key: pushes.0.t, values: [0.5, 0.6]}]\n", "w.yaml", "."));
 }
 
 }  // namespace

@@ -17,8 +17,20 @@
 
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "hzdhlip/util/schema.hpp"
 
 namespace hzdhlip::eval {
+
+namespace {
+
+// A list index written in a key path ("pushes.0.t"): its value, or SIZE_MAX when it is not
+// one or is too large for any list.
+size_t indexOf(const std::string& p) {
+  if (p.empty() || p.size() > 9 || p.find_first_not_of("0123456789") != std::string::npos) return SIZE_MAX;
+  return static_cast<size_t>(std::stoul(p));
+}
+
+}  // namespace
 
 void setPath(YAML::Node root, const std::string& path, const YAML::Node& value, const std::string& where) {
   std::vector<std::string> parts;
@@ -33,14 +45,14 @@ void setPath(YAML::Node root, const std::string& path, const YAML::Node& value, 
   for (size_t i = 0; i < parts.size(); ++i) {
     const std::string& p = parts[i];
     const bool last = i + 1 == parts.size();
-    const bool index = !p.empty() && p.find_first_not_of("0123456789") == std::string::npos;
+    const size_t index = indexOf(p);
     YAML::Node next;
     if (cur.IsSequence()) {
-      if (!index || std::stoul(p) >= cur.size()) {
+      if (index >= cur.size()) {
         throw InputError(where + ": key '" + path + "': '" + p + "' is not an index of the list (size " +
                          std::to_string(cur.size()) + ")");
       }
-      next.reset(cur[std::stoul(p)]);
+      next.reset(cur[index]);
     } else if (cur.IsMap()) {
       if (!cur[p] && !last) throw InputError(where + ": key '" + path + "': the scenario has no '" + p + "'");
       next.reset(cur[p]);
@@ -49,7 +61,7 @@ void setPath(YAML::Node root, const std::string& path, const YAML::Node& value, 
     }
     if (last) {
       if (cur.IsSequence()) {
-        cur[std::stoul(p)] = YAML::Clone(value);
+        cur[index] = YAML::Clone(value);
       } else {
         cur[p] = YAML::Clone(value);
       }
@@ -59,106 +71,122 @@ void setPath(YAML::Node root, const std::string& path, const YAML::Node& value, 
   }
 }
 
+namespace {
+
+using yaml::Range;
+using yaml::Where;
+
+// The runs a sweep may expand to: each is a simulation of several seconds, so more than
+// this would take days on the 2 cores the suite runs on.
+constexpr double kMaxRuns = 100000;
+
+// `scenario:` a file relative to the sweep file (in Sweep::base_name until resolved) or an
+// inline mapping.
+void readScenarioKey(Sweep& s, const YAML::Node& n, const Where& at) {
+  if (n.IsMap()) {
+    s.base = YAML::Clone(n);
+    s.base_name = at.file + ": scenario";
+  } else if (n.IsScalar()) {
+    s.base_name = n.Scalar();
+  } else {
+    at.fail("expected a scenario file name or a mapping, got " + yaml::shown(n));
+  }
+}
+
+void readAxes(Sweep& s, const YAML::Node& n, const Where& at) {
+  if (!n.IsSequence()) at.fail("expected a list of {name, key, values}, got " + yaml::shown(n));
+  s.axes.clear();
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node a = n[i];
+    const std::string w = at.file + ": axes[" + std::to_string(i) + "]";
+    if (!a.IsMap() || !a["key"] || !a["values"] || !a["values"].IsSequence() || a["values"].size() == 0) {
+      throw InputError(w + ": expected {name, key, values: [...]} with at least one value");
+    }
+    for (const auto& kv : a) {
+      const std::string k = kv.first.Scalar();
+      if (k != "name" && k != "key" && k != "values") throw InputError(w + ": unknown key '" + k + "'");
+    }
+    Axis ax;
+    ax.key = yaml::string(a["key"], at[i] / "key");
+    ax.name = a["name"] ? yaml::string(a["name"], at[i] / "name") : ax.key;
+    for (const auto& v : a["values"]) ax.values.push_back(YAML::Clone(v));
+    s.axes.push_back(std::move(ax));
+  }
+}
+
+void readRegion(Sweep& s, const YAML::Node& r, const Where& at) {
+  const std::string w = at.file + ": key 'success_region'";
+  if (!r.IsMap()) throw InputError(w + ": expected {x: [min, max], y: [min, max]}");
+  for (const auto& kv : r) {
+    const std::string k = kv.first.Scalar();
+    if (k != "x" && k != "y") throw InputError(w + ": unknown key '" + k + "'");
+  }
+  auto range = [&](const char* k, double* out) {
+    const YAML::Node v = r[k];
+    if (!v || !v.IsSequence() || v.size() != 2) throw InputError(w + ": expected {x: [min, max], y: [min, max]}");
+    const auto x = yaml::numbers(v, at / k, 2);
+    if (!(x[0] < x[1])) throw InputError(w + "." + k + ": expected [min, max] with min < max");
+    out[0] = x[0];
+    out[1] = x[1];
+  };
+  range("x", s.region_x);
+  range("y", s.region_y);
+  s.has_region = true;
+}
+
+const Schema<Sweep>& sweepSchema() {
+  static const Schema<Sweep> s = [] {
+    Schema<Sweep> c("sweep");
+    c.custom("scenario", "path or mapping", "", "", "base scenario file (relative to the sweep file) or inline (required)",
+             readScenarioKey);
+    c.integer("repeats", &Sweep::repeats, Range::between(1, 1000, "each repeat is a run of every cell"), "",
+              "runs per cell; repeat k uses seed = base seed + k");
+    c.custom("axes", "list", "{name, key, values}", "", "cells are the Cartesian product of the axes' values", readAxes);
+    c.integer("success_steps", &Sweep::success_steps, Range::between(1, 1000), "",
+              "a push counts as recovered only within this many steps");
+    c.custom("success_region", "mapping", "{x: [min, max], y: [min, max]}", "m",
+             "a run succeeds only if the torso also ends inside this box (world frame)", readRegion);
+    c.custom("group_by", "list", "axis names", "", "a second table per combination of these axes",
+             [](Sweep&, const YAML::Node& n, const Where& at) {
+               if (!n.IsSequence()) at.fail("expected a list of axis names, got " + yaml::shown(n));
+               for (size_t i = 0; i < n.size(); ++i) yaml::string(n[i], at[i]);
+             });
+    return c;
+  }();
+  return s;
+}
+
+}  // namespace
+
 Sweep parseSweep(const std::string& yaml, const std::string& name, const std::filesystem::path& dir) {
   Sweep s;
   s.name = name;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name + ": " + e.what());
+  const YAML::Node root = yaml::parse(yaml, name);
+  if (!root.IsMap()) throw InputError(name + ": expected a mapping, got " + yaml::shown(root));
+  sweepSchema().read(root, s, Where{name, ""});
+  if (!root["scenario"]) throw InputError(name + ": missing key 'scenario'");
+  if (!root["scenario"].IsMap()) {
+    const auto file = dir / s.base_name;
+    s.base_name = file.string();
+    s.base = yaml::loadFile(file);
   }
-  try {
-    if (!root.IsMap()) throw InputError(name + ": expected a mapping");
-    const std::set<std::string> keys{"scenario", "repeats", "axes", "success_steps", "success_region", "group_by"};
-    for (const auto& kv : root) {
-      if (!keys.count(kv.first.as<std::string>())) {
-        throw InputError(name + ": unknown key '" + kv.first.as<std::string>() + "'");
-      }
+  // Fail now, not in a worker, when a path does not exist.
+  double runs = s.repeats;
+  for (size_t i = 0; i < s.axes.size(); ++i) {
+    setPath(YAML::Clone(s.base), s.axes[i].key, s.axes[i].values[0], name + ": axes[" + std::to_string(i) + "]");
+    runs *= static_cast<double>(s.axes[i].values.size());
+  }
+  if (runs > kMaxRuns) {
+    throw InputError(name + ": key 'axes': " + yaml::formatNumber(runs) + " runs (cells times repeats); expected at most " +
+                     yaml::formatNumber(kMaxRuns) + " (each run simulates seconds: more would take days)");
+  }
+  if (const YAML::Node g = root["group_by"]) {
+    for (const auto& gn : g) {
+      int idx = -1;
+      for (size_t i = 0; i < s.axes.size(); ++i) if (s.axes[i].name == gn.Scalar()) idx = static_cast<int>(i);
+      if (idx < 0) throw InputError(name + ": key 'group_by': no axis named '" + gn.Scalar() + "'");
+      s.group_by.push_back(idx);
     }
-    if (!root["scenario"]) throw InputError(name + ": missing key 'scenario'");
-    if (root["scenario"].IsMap()) {
-      s.base = YAML::Clone(root["scenario"]);
-      s.base_name = name + ": scenario";
-    } else {
-      const auto file = dir / root["scenario"].as<std::string>();
-      s.base_name = file.string();
-      try {
-        s.base = YAML::Load(readTextFile(file));
-      } catch (const YAML::Exception& e) {
-        throw InputError(file.string() + ": " + e.what());
-      }
-    }
-    if (root["repeats"]) {
-      s.repeats = root["repeats"].as<int>();
-      if (s.repeats < 1 || s.repeats > 1000) throw InputError(name + ": key 'repeats': expected 1 to 1000");
-    }
-    if (root["axes"]) {
-      if (!root["axes"].IsSequence()) throw InputError(name + ": key 'axes': expected a list");
-      for (size_t i = 0; i < root["axes"].size(); ++i) {
-        const auto a = root["axes"][i];
-        const std::string w = name + ": axes[" + std::to_string(i) + "]";
-        if (!a.IsMap() || !a["key"] || !a["values"] || !a["values"].IsSequence() || a["values"].size() == 0) {
-          throw InputError(w + ": expected {name, key, values: [...]} with at least one value");
-        }
-        for (const auto& kv : a) {
-          const auto k = kv.first.as<std::string>();
-          if (k != "name" && k != "key" && k != "values") throw InputError(w + ": unknown key '" + k + "'");
-        }
-        Axis ax;
-        ax.key = a["key"].as<std::string>();
-        ax.name = a["name"] ? a["name"].as<std::string>() : ax.key;
-        for (const auto& v : a["values"]) ax.values.push_back(YAML::Clone(v));
-        // Fail now, not in a worker, when the path does not exist.
-        setPath(YAML::Clone(s.base), ax.key, ax.values[0], w);
-        s.axes.push_back(std::move(ax));
-      }
-    }
-    if (root["success_steps"]) {
-      const double n = root["success_steps"].as<double>();
-      if (!(n >= 1 && n <= 1000) || n != std::floor(n)) {
-        throw InputError(name + ": key 'success_steps': expected an integer from 1 to 1000");
-      }
-      s.success_steps = static_cast<int>(n);
-    }
-    if (root["success_region"]) {
-      const YAML::Node r = root["success_region"];
-      const std::string w = name + ": key 'success_region'";
-      auto range = [&](const char* k, double* out) {
-        const YAML::Node v = r[k];
-        if (!v || !v.IsSequence() || v.size() != 2) throw InputError(w + ": expected {x: [min, max], y: [min, max]}");
-        for (int i = 0; i < 2; ++i) {
-          try {
-            out[i] = v[i].as<double>();
-          } catch (const YAML::Exception&) {
-            throw InputError(w + "." + k + ": expected two numbers");
-          }
-        }
-        if (!(std::isfinite(out[0]) && std::isfinite(out[1]) && out[0] < out[1])) {
-          throw InputError(w + "." + k + ": expected [min, max] with min < max");
-        }
-      };
-      if (!r.IsMap()) throw InputError(w + ": expected {x: [min, max], y: [min, max]}");
-      for (const auto& kv : r) {
-        const auto k = kv.first.as<std::string>();
-        if (k != "x" && k != "y") throw InputError(w + ": unknown key '" + k + "'");
-      }
-      range("x", s.region_x);
-      range("y", s.region_y);
-      s.has_region = true;
-    }
-    if (root["group_by"]) {
-      if (!root["group_by"].IsSequence()) throw InputError(name + ": key 'group_by': expected a list of axis names");
-      for (const auto& g : root["group_by"]) {
-        const std::string gn = g.as<std::string>();
-        int idx = -1;
-        for (size_t i = 0; i < s.axes.size(); ++i) if (s.axes[i].name == gn) idx = static_cast<int>(i);
-        if (idx < 0) throw InputError(name + ": key 'group_by': no axis named '" + gn + "'");
-        s.group_by.push_back(idx);
-      }
-    }
-  } catch (const YAML::Exception& e) {
-    throw InputError(name + ": " + e.what());
   }
   return s;
 }
