@@ -28,7 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path docsDir() { return dataDir().parent_path() / "docs"; }
+// The source tree's docs/ (tests/fixtures is beside it).
+fs::path docsDir() { return fs::path(HZDHLIP_TEST_FIXTURES).parent_path().parent_path() / "docs"; }
 
 // The block of `doc` between the markers of `name` equals `table` (or is rewritten).
 void expectTable(const std::string& doc, const std::string& name, const std::string& table) {
