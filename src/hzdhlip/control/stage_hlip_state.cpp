@@ -1,0 +1,22 @@
+// Controller stage: the H-LIP state z_R = (p, v) per horizontal direction, in the heading
+// frame relative to the stance foot:
+//   p = R(ψ_h)ᵀ (p_c − p_st),   v = R(ψ_h)ᵀ ṗ_c
+// and the measured swing foot in the same frame (for the touchdown hold and the log).
+
+#include "hzdhlip/control/controller_stages.hpp"
+
+namespace hzdhlip::control {
+
+void stageHlipState(const ControllerModel&, ControllerData& d) {
+  ControllerStatus& st = d.st;
+  ControllerData::Tick& k = d.tick;
+  k.R = rot2(st.heading);
+  const Eigen::Matrix2d Rt = k.R.transpose();
+  st.com_rel = Rt * (k.com - k.p_st).head<2>();
+  st.com_vel = Rt * k.com_v.head<2>();
+  st.hlip_vel = st.com_vel;
+  st.swing_foot.head<2>() = Rt * (k.p_sw - k.p_st).head<2>();
+  st.swing_foot.z() = k.p_sw.z() - k.p_st.z();
+}
+
+}  // namespace hzdhlip::control
