@@ -141,8 +141,11 @@ int writeSlurm(const EvalOpts& o, const SweepRuns& runs) {
   std::string merge = exe + " eval merge " + sweep + " " + runs_dir + "/part_*.jsonl --out " +
                       eval::shellQuote((dir / "table.csv").string());
   if (!o.table.plots.empty()) merge += " --plots " + eval::shellQuote(fs::absolute(o.table.plots).string());
-  merge += " --json > " + eval::shellQuote((dir / "table.json").string());
-  eval::SlurmStage merge_stage{"merge", 0, {merge}};
+  // table.json appears whole or not at all.
+  const std::string json = eval::shellQuote((dir / "table.json").string());
+  const std::string json_tmp = eval::shellQuote((dir / ".table.json.tmp").string());
+  merge += " --json > " + json_tmp;
+  eval::SlurmStage merge_stage{"merge", 0, {merge, "mv " + json_tmp + " " + json}};
   const std::vector<eval::SlurmStage> stages{array, merge_stage};
   const auto files = eval::writeSlurmJobs(dir, stages, eval::SlurmOptions{o.partition, o.time_limit});
   std::vector<eval::SubmittedJob> jobs;
