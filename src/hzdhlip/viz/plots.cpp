@@ -665,26 +665,27 @@ void plotHeatMap(const fs::path& file, const std::string& title, const HeatMap& 
   p.title = title;
   p.xlabel = map.xlabel;
   p.ylabel = map.ylabel;
+  // Each cell a filled square coloured by its value; cells without a value grey.
   Curve cells, missing;
-  cells.style = "with image pixels";
-  cells.using_spec = "1:2:3";
+  cells.style = "with boxxyerror fs solid 1.0 noborder lc palette";
+  cells.using_spec = "1:2:(0.5):(0.5):3";
   cells.cols.assign(3, {});
-  missing.style = "with points pt 5 ps 3 lc rgb '#bbbbbb'";
+  missing.style = "with boxxyerror fs solid 1.0 noborder lc rgb '#c8c8c8'";
+  missing.using_spec = "1:2:(0.5):(0.5)";
   missing.cols.assign(2, {});
   for (std::size_t r = 0; r < ny; ++r) {
     for (std::size_t c = 0; c < nx; ++c) {
-      cells.cols[0].push_back(static_cast<double>(c));
-      cells.cols[1].push_back(static_cast<double>(r));
-      cells.cols[2].push_back(map.values[r][c]);
-      if (!std::isfinite(map.values[r][c])) {
-        missing.cols[0].push_back(static_cast<double>(c));
-        missing.cols[1].push_back(static_cast<double>(r));
-      }
+      Curve& into = std::isfinite(map.values[r][c]) ? cells : missing;
+      into.cols[0].push_back(static_cast<double>(c));
+      into.cols[1].push_back(static_cast<double>(r));
+      if (&into == &cells) cells.cols[2].push_back(map.values[r][c]);
     }
   }
-  p.curves.push_back(cells);
+  if (!cells.cols[0].empty()) p.curves.push_back(cells);
   if (!missing.cols[0].empty()) p.curves.push_back(missing);
-  p.settings = {"set palette defined (0 '#d62728', 0.5 '#ffdd55', 1 '#2ca02c')",
+  p.settings = {map.low_is_good ? "set palette defined (0 '#2ca02c', 0.5 '#ffdd55', 1 '#d62728')"
+                                : "set palette defined (0 '#d62728', 0.5 '#ffdd55', 1 '#2ca02c')",
+                "set style fill solid 1.0 noborder",
                 "set cbrange [" + number(map.zmin) + ":" + number(map.zmax) + "]",
                 "set cblabel " + quote(map.zlabel),
                 "set xrange [-0.5:" + number(nx - 0.5) + "]",

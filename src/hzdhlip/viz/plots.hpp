@@ -146,7 +146,8 @@ std::vector<std::filesystem::path> plotGait(const std::filesystem::path& dir, co
 // Grids and counts (the figures of a sweep, viz/sweep_figures.hpp).
 
 // A heat map of values[row][col] over categorical axes: one coloured square per cell
-// (colour scale from zmin to zmax, `zlabel` on the colour bar), the cell's `text` printed
+// (colour scale from zmin to zmax, red to green, or green to red with low_is_good;
+// `zlabel` on the colour bar), the cell's `text` printed
 // in it, `x` labels along the bottom, `y` labels up the side. NaN values are drawn grey
 // (e.g. no runs in that cell). Sizes: values has y.size() rows of x.size() entries, text
 // likewise; at least one cell; zmin < zmax.
@@ -156,6 +157,7 @@ struct HeatMap {
   std::vector<std::vector<double>> values;
   std::vector<std::vector<std::string>> text;
   double zmin = 0, zmax = 1;
+  bool low_is_good = false;
 };
 void plotHeatMap(const std::filesystem::path& file, const std::string& title, const HeatMap& map);
 

@@ -78,7 +78,7 @@ std::vector<fs::path> writeSweepFigures(const fs::path& dir, const eval::SweepTa
   std::vector<fs::path> files;
 
   HeatMap success{g.xlabel.empty() ? "all runs" : g.xlabel, g.ylabel, "success rate", g.x, g.y, {}, {}, 0, 1};
-  HeatMap recovery{success.xlabel, g.ylabel, "mean recovery steps", g.x, g.y, {}, {}, 0, 1};
+  HeatMap recovery{success.xlabel, g.ylabel, "mean recovery steps", g.x, g.y, {}, {}, 0, 1, true};
   std::string success_csv = "x,y,runs,successes,success_rate\n", recovery_csv = "x,y,recovered_runs,mean_recovery_steps\n";
   for (size_t r = 0; r < g.y.size(); ++r) {
     success.values.emplace_back();
