@@ -111,10 +111,15 @@ CONF
   return 0
 }
 
-# Stops the daemons started by slurm_start (by their pid files), waiting at most 10 s each.
+# Cancels this cluster's jobs (so that no task outlives the test), then stops the daemons
+# started by slurm_start (by their pid files), waiting at most 10 s for each.
 slurm_stop() {
   local d=${SLURM_TEST_DIR:-}
   [ -n "$d" ] || return 0
+  if [ -s "$d/slurmctld.pid" ] && [ -n "$(timeout 10 squeue -h -o %i 2>/dev/null)" ]; then
+    timeout 10 scancel --partition=test 2>/dev/null || true
+    slurm_wait_for 15 bash -c '[ -z "$(squeue -h -o %i 2>/dev/null)" ]' || true
+  fi
   local pidfile pid
   for pidfile in "$d/slurmd.pid" "$d/slurmctld.pid" "$d/munge/munged.pid"; do
     [ -s "$pidfile" ] || continue
