@@ -286,5 +286,32 @@ TEST(CliEval, SlurmWritesAJobArrayAndAMergeJob) {
   EXPECT_EQ(runTool("eval " + sweep + " --submit").code, 2);
 }
 
+TEST(CliEval, ARunOverTheTimeLimitIsKilledAndRecorded) {
+  const std::string dir = ::testing::TempDir() + "/eval_timeout";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string sweep = writeSmallSweep(dir);
+  // 2.5 s of simulation take far longer than 1 ms of wall time.
+  const auto r = runTool("eval " + sweep + " --jobs 2 --shard 0/4 --run-timeout 0.001 --json --runs-out " + dir +
+                         "/runs.jsonl");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  int errors = 0;
+  for (const auto& c : j["cells"]) errors += c["errors"].get<int>();
+  EXPECT_EQ(errors, 2);
+  std::ifstream runs(dir + "/runs.jsonl");
+  std::string line;
+  int n = 0;
+  while (std::getline(runs, line)) {
+    const auto rec = nlohmann::json::parse(line);
+    EXPECT_EQ(rec["timed_out"], true);
+    EXPECT_EQ(rec["ok"], false);
+    EXPECT_NE(rec["error"].get<std::string>().find("run time limit of 0.001 s"), std::string::npos) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 2);
+  EXPECT_NE(r.err.find("run time limit"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace hzdhlip
