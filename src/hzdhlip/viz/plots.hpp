@@ -147,9 +147,8 @@ std::vector<std::filesystem::path> plotGait(const std::filesystem::path& dir, co
 
 // A heat map of values[row][col] over categorical axes: one coloured square per cell
 // (colour scale from zmin to zmax, red to green, or green to red with low_is_good;
-// `zlabel` on the colour bar), the cell's `text` printed
-// in it, `x` labels along the bottom, `y` labels up the side. NaN values are drawn grey
-// (e.g. no runs in that cell). Sizes: values has y.size() rows of x.size() entries, text
+// `zlabel` on the colour bar), the cell's `text` printed in it, `x` labels along the
+// bottom, `y` labels up the side. NaN values are drawn grey (e.g. no runs in that cell). Sizes: values has y.size() rows of x.size() entries, text
 // likewise; at least one cell; zmin < zmax.
 struct HeatMap {
   std::string xlabel, ylabel, zlabel;
