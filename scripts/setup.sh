@@ -7,7 +7,7 @@ build_dir=${1:-build}
 
 packages=(build-essential cmake pkg-config libmujoco-dev coinor-libipopt-dev libeigen3-dev
           libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libgtest-dev
-          libbenchmark-dev libglfw3-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth ffmpeg gnuplot-nox fonts-dejavu-core)
+          libbenchmark-dev libglfw3-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth ffmpeg gnuplot-nox fonts-dejavu-core libopenblas0-serial)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
