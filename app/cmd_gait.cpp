@@ -65,7 +65,9 @@ RunFn setupGait(CLI::App& sub) {
       j["ipopt_status"] = s.ipopt_status;
       j["iterations"] = s.iterations;
       j["seconds"] = s.seconds;
+      j["cpu_seconds"] = s.cpu_seconds;
       j["eval_seconds"] = s.eval_seconds;
+      j["eval_cpu_seconds"] = s.eval_cpu_seconds;
       j["constraint_violation"] = s.constraint_violation;
       j["violation_where"] = s.violation_where;
       j["cost"] = s.cost;
@@ -73,6 +75,7 @@ RunFn setupGait(CLI::App& sub) {
       j["variables"] = s.variables;
       j["constraints"] = s.constraints;
       j["jacobian_nonzeros"] = s.jacobian_nonzeros;
+      j["hessian_nonzeros"] = s.hessian_nonzeros;
       j["out"] = s.success ? nlohmann::json(o->out) : nlohmann::json(nullptr);
       std::cout << j.dump(2) << "\n";
     }

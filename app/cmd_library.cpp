@@ -111,6 +111,8 @@ RunFn setupLibrary(CLI::App& sub) {
                          {"iterations", e.solution.iterations},
                          {"seconds", e.solution.seconds},
                          {"eval_seconds", e.solution.eval_seconds},
+                         {"cpu_seconds", e.solution.cpu_seconds},
+                         {"eval_cpu_seconds", e.solution.eval_cpu_seconds},
                          {"constraint_violation", e.solution.constraint_violation},
                          {"cost", e.solution.cost},
                          {"warm_started", e.warm_started},

@@ -1,12 +1,14 @@
 // The gait optimiser: solve time cold and warm-started from a neighbouring speed, and the
-// share of the time spent in our evaluations (constraints, Jacobians, cost) against the
-// time inside IPOPT (linear algebra, quasi-Newton updates, line search).
+// share of the time spent in our evaluations (constraints, Jacobians, Hessians, cost)
+// against the time inside IPOPT (linear algebra, line search).
 //
-//   build-hzd/hzdhlip_bench --benchmark_filter=Hzd
+//   build/hzdhlip_bench --benchmark_filter=Hzd
 //
-// Counters: iterations, eval_s (our evaluations), ipopt_s (the rest), eval_share.
-// "Coarse" is the test configuration (4 intervals, degree 4); "Default" is
-// data/hzd/default.yaml (10 intervals, degree 5) and takes minutes per solve.
+// Counters: iterations, cpu_s (process CPU time of the solve), eval_s (our evaluations),
+// ipopt_s (the rest of the wall time), eval_share, cost. "Coarse" is the test configuration
+// (4 intervals, degree 4); "Default" is data/hzd/default.yaml (10 intervals, degree 5).
+// Solves use the exact Hessian (the default); *Lbfgs the limited-memory quasi-Newton. Warm
+// solves start from the solved neighbour's primal and dual point (as `hzdhlip library`).
 #include <benchmark/benchmark.h>
 
 #include "hzdhlip/hzd/config.hpp"
@@ -23,19 +25,24 @@ const Biped& adam() {
   return b;
 }
 
-HzdConfig config(bool coarse) {
+HzdConfig config(bool coarse, bool lbfgs = false) {
   HzdConfig c = loadHzdConfig(defaultHzdConfigPath());
   if (coarse) {
     c.intervals = 4;
     c.bezier_degree = 4;
     c.lbfgs_memory = 6;
   }
+  if (lbfgs) c.hessian = "limited-memory";
   c.print_progress = false;
   return c;
 }
 
 void report(benchmark::State& st, const GaitSolution& s) {
   st.counters["iterations"] = s.iterations;
+  st.counters["cpu_s"] = s.cpu_seconds;
+  st.counters["eval_cpu_s"] = s.eval_cpu_seconds;
+  st.counters["ipopt_cpu_s"] = s.cpu_seconds - s.eval_cpu_seconds;
+  st.counters["cost"] = s.cost;
   st.counters["eval_s"] = s.eval_seconds;
   st.counters["ipopt_s"] = s.seconds - s.eval_seconds;
   st.counters["eval_share"] = s.eval_seconds / s.seconds;
@@ -44,14 +51,14 @@ void report(benchmark::State& st, const GaitSolution& s) {
   st.SetIterationTime(s.seconds);
 }
 
-// Cold start at vx = 0.2 m/s from the kinematic guess.
-void solveCold(benchmark::State& st, bool coarse) {
-  const HzdConfig c = config(coarse);
-  const GaitProblem p(adam(), c, 0.2);
+// Cold start at vx from the kinematic guess.
+void solveCold(benchmark::State& st, bool coarse, double vx, bool lbfgs) {
+  const HzdConfig c = config(coarse, lbfgs);
+  const GaitProblem p(adam(), c, vx);
   for (auto _ : st) report(st, solveGait(p));
 }
 
-// Warm start at vx = 0.2 m/s from the solved gait at 0.1 m/s (not timed).
+// Warm start at vx = 0.2 m/s from the solved gait at 0.1 m/s (not timed): primal and dual.
 void solveWarm(benchmark::State& st, bool coarse) {
   const HzdConfig c = config(coarse);
   const GaitProblem neighbour(adam(), c, 0.1);
@@ -59,6 +66,7 @@ void solveWarm(benchmark::State& st, bool coarse) {
   const GaitProblem p(adam(), c, 0.2);
   SolveOptions o;
   o.warm_start = &n.x;
+  o.warm_multipliers = &n.multipliers;
   for (auto _ : st) report(st, solveGait(p, o));
 }
 
@@ -77,11 +85,28 @@ void evaluateJacobian(benchmark::State& st, bool coarse) {
   st.counters["variables"] = p.layout().size();
 }
 
+// One Hessian of the Lagrangian: every block's (constraints with unit multipliers, costs).
+void evaluateHessian(benchmark::State& st, bool coarse) {
+  const HzdConfig c = config(coarse);
+  const GaitProblem p(adam(), c, 0.2);
+  const Eigen::VectorXd x = kinematicGuess(p);
+  Eigen::VectorXd h;
+  for (auto _ : st) {
+    for (const auto& b : p.constraints()) b->hessian(b->gather(x), Eigen::VectorXd::Ones(b->rows()), h);
+    for (const auto& b : p.costs()) b->hessian(b->gather(x), Eigen::VectorXd::Ones(1), h);
+    benchmark::DoNotOptimize(h.data());
+  }
+}
+
 BENCHMARK_CAPTURE(evaluateJacobian, Coarse, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(evaluateJacobian, Default, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(solveCold, HzdCoarse, true)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(evaluateHessian, Coarse, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(evaluateHessian, Default, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solveCold, HzdCoarse, true, 0.2, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(solveCold, HzdCoarseLbfgs, true, 0.2, true)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(solveWarm, HzdCoarse, true)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(solveCold, HzdDefault, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(solveCold, HzdDefault, false, 0.2, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(solveCold, HzdDefault045, false, 0.45, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(solveWarm, HzdDefault, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -19,9 +19,12 @@ weight_cot: 1.0
 max_iterations: 3000
 tolerance: 1.0e-6
 acceptable_tolerance: 1.0e-3
-constraint_tolerance: 1.0e-8
+constraint_tolerance: 1.0e-6  # = max_violation: IPOPT stops where the gait is accepted
 max_violation: 1.0e-6
+hessian: exact           # or limited-memory (quasi-Newton, lbfgs_memory pairs)
 lbfgs_memory: 20
 linear_solver: mumps
+mumps_pivot_order: 3     # SCOTCH: 6x less CPU per iteration than METIS at this size (docs/hzd.md)
+mu_strategy: monotone
 warm_mu_init: 1.0e-4
 warm_mu_strategy: adaptive    # or monotone: re-solves from a close gait in a few iterations (docs/hzd.md)

@@ -66,6 +66,8 @@ TEST(HzdSolve, CoarseGaitSolvesWithSmallViolation) {
                                   << s.solution.constraint_violation << " at " << s.solution.violation_where;
   const auto v = s.problem->maxViolation(s.solution.x);
   EXPECT_LE(v.value, 1e-6) << v.where;
+  // Every Jacobian evaluation of the solve fell inside the derived sparsity pattern.
+  EXPECT_EQ(s.solution.pattern_misses, 0);
   // Independent recomputation from the raw rows and bounds.
   const Eigen::VectorXd g = s.problem->constraintValues(s.solution.x);
   const double rows = std::max((s.problem->rowLower() - g).maxCoeff(), (g - s.problem->rowUpper()).maxCoeff());
@@ -277,9 +279,10 @@ Gait bundledGait(double vx) {
 
 // Known answer: a solved gait given back as the initial guess is (up to the bound push of
 // 1e-6) a solution already, so the re-solve stays there: few iterations, the same cost and
-// the same trajectories. Needs the warm settings warm_mu_strategy: monotone and
-// warm_mu_init: 1e-6 (measured: 20 iterations, 6 s); with the defaults (adaptive, 1e-4) the
-// same re-solve took 533 iterations (docs/hzd.md); the cold solve about 580 (cost 0.40).
+// the same trajectories. With the warm settings warm_mu_strategy: monotone and warm_mu_init:
+// 1e-6 and the exact Hessian, measured: 8 iterations against 71 for the cold solve (with
+// the limited-memory Hessian: 20 against about 580). The bounds: at most 60 iterations,
+// under a quarter of the cold solve's.
 TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
   const Gait init = bundledGait(kVx);
   const Solved& cold = solved();  // the cold solve of the same problem, for comparison
@@ -425,7 +428,7 @@ TEST(HzdCli, LibraryInitKeepsTheExistingGaitsAndMergesNewOnes) {
   EXPECT_EQ(fileBytes(lib), original);
 
   // A new speed near a bundled one (0.21 m/s: warm from 0.2), with the fast warm settings
-  // (measured: 120 iterations, 12 s of CPU).
+  // (measured: 9 iterations, 0.5 s of CPU; with the limited-memory Hessian 120, 12 s).
   const std::string warm_cfg = dir + "hzd_init_warm.yaml";
   std::ofstream(warm_cfg) << "intervals: 4\nbezier_degree: 4\nlbfgs_memory: 6\nmax_iterations: 1500\nprint_progress: false\n"
                              "warm_mu_strategy: monotone\nwarm_mu_init: 1.0e-6\n";

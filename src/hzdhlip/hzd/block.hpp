@@ -2,19 +2,26 @@
 // x_b = x[vars] (TOWR's "constraint set", one small class per constraint or cost).
 //
 // Derivatives are exact: a block computes its rows once, as a template on the scalar,
-// and AutoDiffBlock evaluates it in double for values and in forward-mode AD
-// (dyn::jacobian) for its dense local Jacobian ∂g/∂x_b (rows x vars). The NLP keeps the
-// local Jacobians block by block, so the global Jacobian is sparse without finite
-// differences anywhere.
+// and AutoDiffBlock evaluates it in double for values, in forward-mode AD (dyn::jacobian)
+// for its dense local Jacobian ∂g/∂x_b (rows x vars), and on a recorded tape (dyn::Tape,
+// forward-over-reverse) for the Hessian of a weighted sum of its rows. The same tape gives
+// the block's structure: the Jacobian entries that can be non-zero and the Hessian entries
+// of variables that meet in a non-linear operation, derived from the operations rather than
+// sampled. The NLP keeps the local derivatives block by block, so the global Jacobian and
+// Hessian are sparse without finite differences anywhere.
 #pragma once
 
 #include <Eigen/Dense>
+#include <memory>
+#include <mutex>
+#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "hzdhlip/dynamics/algorithms.hpp"
 #include "hzdhlip/dynamics/autodiff.hpp"
+#include "hzdhlip/dynamics/tape.hpp"
 
 namespace hzdhlip::hzd {
 
@@ -33,6 +40,15 @@ class Block {
   virtual void value(const Eigen::VectorXd& xb, Eigen::VectorXd& g) const = 0;
   // g and ∂g/∂xb (rows x vars).
   virtual void jacobian(const Eigen::VectorXd& xb, Eigen::VectorXd& g, Eigen::MatrixXd& J) const = 0;
+
+  // Local entries that can be non-zero: (row, var) of the Jacobian, (var i, var j), i >= j,
+  // of the Hessian of any weighted sum of the rows. Both sorted.
+  struct Structure {
+    std::vector<std::pair<int, int>> jacobian, hessian;
+  };
+  virtual const Structure& structure() const = 0;
+  // values[e] = Σ_r w_r ∂²g_r/∂x_i∂x_j for the e-th entry (i, j) of structure().hessian.
+  virtual void hessian(const Eigen::VectorXd& xb, const Eigen::VectorXd& w, Eigen::VectorXd& values) const = 0;
 
   // xb = x[vars].
   Eigen::VectorXd gather(const Eigen::VectorXd& x) const {
@@ -59,17 +75,72 @@ class AutoDiffBlock : public Block {
   void value(const Eigen::VectorXd& xb, Eigen::VectorXd& g) const final {
     self().template compute<double>(xb, g);
   }
+  // Forward-mode AD over the variables that enter non-linearly; the columns of the others
+  // are constant (they meet no non-linear operation on the tape) and copied from the
+  // recording.
   void jacobian(const Eigen::VectorXd& xb, Eigen::VectorXd& g, Eigen::MatrixXd& J) const final {
-    dyn::jacobian(
+    const Recorded& r = tape();
+    J = r.constant_jacobian;
+    dyn::jacobianColumns(
         [this](const auto& x, auto& y) {
           using S = typename std::decay_t<decltype(x)>::Scalar;
           self().template compute<S>(x, y);
         },
-        xb, g, J);
+        xb, r.ad_columns, g, J);
+  }
+  const Structure& structure() const final { return tape().structure; }
+  void hessian(const Eigen::VectorXd& xb, const Eigen::VectorXd& w, Eigen::VectorXd& values) const final {
+    const Recorded& r = tape();
+    r.tape.hessian(xb, w, H_);
+    values.resize(static_cast<Eigen::Index>(r.structure.hessian.size()));
+    for (size_t e = 0; e < r.structure.hessian.size(); ++e) {
+      values[static_cast<Eigen::Index>(e)] = H_(r.structure.hessian[e].first, r.structure.hessian[e].second);
+    }
   }
 
  private:
+  struct Recorded {
+    dyn::Tape tape;
+    Structure structure;
+    Eigen::MatrixXd constant_jacobian;  // the columns of the linear variables (others 0)
+    std::vector<int> ad_columns;        // the others
+  };
   const Derived& self() const { return static_cast<const Derived&>(*this); }
+  // Recorded on first use (the derived class must be complete).
+  const Recorded& tape() const {
+    std::call_once(once_, [this] {
+      auto r = std::make_unique<Recorded>();
+      r->tape = dyn::Tape::record(
+          [this](const auto& x, auto& y) { self().template compute<dyn::TapeScalar>(x, y); },
+          static_cast<int>(vars().size()));
+      for (int row = 0; row < r->tape.outputs(); ++row) {
+        for (int c : r->tape.dependencies(row)) r->structure.jacobian.emplace_back(row, c);
+      }
+      r->structure.hessian = r->tape.hessianPattern();
+      // The constant columns, from one full forward-mode Jacobian (any point will do; should
+      // it give a non-finite value there, every column stays with AD).
+      Eigen::VectorXd g;
+      const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(vars().size()), 0.1);
+      dyn::jacobian(
+          [this](const auto& x, auto& y) {
+            using S = typename std::decay_t<decltype(x)>::Scalar;
+            self().template compute<S>(x, y);
+          },
+          x0, g, r->constant_jacobian);
+      r->ad_columns = r->tape.nonlinearInputs();
+      for (int c : r->ad_columns) r->constant_jacobian.col(c).setZero();
+      if (!r->constant_jacobian.allFinite()) {
+        r->constant_jacobian.setZero();
+        r->ad_columns.resize(vars().size());
+        std::iota(r->ad_columns.begin(), r->ad_columns.end(), 0);
+      }
+      recorded_ = std::move(r);
+    });
+    return *recorded_;
+  }
+  mutable std::once_flag once_;
+  mutable std::unique_ptr<Recorded> recorded_;
+  mutable Eigen::MatrixXd H_;
 };
 
 }  // namespace hzdhlip::hzd

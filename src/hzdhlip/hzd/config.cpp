@@ -79,6 +79,16 @@ void HzdConfig::validate(const std::string& where) const {
   }
   requirePositive(where, "max_seconds", max_seconds);
   if (linear_solver.empty()) throw InputError(where + ": key 'linear_solver': empty");
+  if (mu_strategy != "adaptive" && mu_strategy != "monotone") {
+    throw InputError(where + ": key 'mu_strategy': expected 'adaptive' or 'monotone', got '" + mu_strategy + "'");
+  }
+  if (mumps_pivot_order < 0 || mumps_pivot_order > 7) {
+    throw InputError(where + ": key 'mumps_pivot_order': expected an integer in [0, 7], got " +
+                     std::to_string(mumps_pivot_order));
+  }
+  if (hessian != "exact" && hessian != "limited-memory") {
+    throw InputError(where + ": key 'hessian': expected 'exact' or 'limited-memory', got '" + hessian + "'");
+  }
   if (warm_mu_strategy != "adaptive" && warm_mu_strategy != "monotone") {
     throw InputError(where + ": key 'warm_mu_strategy': expected 'adaptive' or 'monotone', got '" + warm_mu_strategy +
                      "'");
@@ -131,6 +141,9 @@ HzdConfig loadHzdConfig(const std::filesystem::path& file) {
   dbl("constraint_tolerance", c.constraint_tolerance);
   dbl("max_violation", c.max_violation);
   integer("lbfgs_memory", c.lbfgs_memory);
+  readers["hessian"] = [&c](const YAML::Node& n) { c.hessian = n.as<std::string>(); };
+  readers["mu_strategy"] = [&c](const YAML::Node& n) { c.mu_strategy = n.as<std::string>(); };
+  integer("mumps_pivot_order", c.mumps_pivot_order);
   dbl("warm_mu_init", c.warm_mu_init);
   readers["warm_mu_strategy"] = [&c](const YAML::Node& n) { c.warm_mu_strategy = n.as<std::string>(); };
   integer("print_level", c.print_level);

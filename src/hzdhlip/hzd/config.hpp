@@ -47,16 +47,26 @@ struct HzdConfig {
   int max_iterations = 3000;
   double tolerance = 1e-6;              // IPOPT tol (scaled NLP error)
   double acceptable_tolerance = 1e-3;   // IPOPT acceptable_tol
-  double constraint_tolerance = 1e-8;   // IPOPT constr_viol_tol (unscaled, absolute)
+  // IPOPT constr_viol_tol and acceptable_constr_viol_tol (unscaled, absolute): the same
+  // measure as max_violation, so IPOPT stops where the gait is accepted.
+  double constraint_tolerance = 1e-6;
   double max_violation = 1e-6;          // a solve counts as solved only below this violation
+  // IPOPT mu_strategy of cold starts: "monotone" (Fiacco-McCormick) or "adaptive".
+  std::string mu_strategy = "monotone";
   double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour or --init)
   // IPOPT mu_strategy for warm starts: "adaptive" (as cold starts) or "monotone". With
   // "monotone" and a small warm_mu_init (1e-6) a start at or near a solution stays there.
   std::string warm_mu_strategy = "adaptive";
+  // IPOPT hessian_approximation: "exact" (the blocks' exact Hessians, block.hpp) or
+  // "limited-memory" (quasi-Newton, lbfgs_memory pairs).
+  std::string hessian = "exact";
   int lbfgs_memory = 20;                // limited_memory_max_history
   int print_level = 0;                  // IPOPT's own print level (0: ours only), to stderr
   bool print_progress = true;           // one line per iteration on stderr
   std::string linear_solver = "mumps";
+  // MUMPS's fill-reducing ordering (IPOPT mumps_pivot_order): 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD,
+  // 5 METIS, 6 QAMD, 7 MUMPS's automatic choice.
+  int mumps_pivot_order = 3;
   double max_seconds = 1800;            // wall-time limit of one solve [s]
   std::map<std::string, std::string> ipopt;  // further IPOPT options, passed verbatim
 

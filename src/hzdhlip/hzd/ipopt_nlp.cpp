@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
+#include <ctime>
+#include <map>
 
 namespace hzdhlip::hzd {
 namespace {
@@ -19,12 +20,17 @@ double ipoptBound(double v) {
   return v;
 }
 
-// Accumulates wall time into a counter.
+// Accumulates wall and CPU time into counters.
 struct Timer {
   double& acc;
+  double& cpu;
   double t0 = now();
-  explicit Timer(double& a) : acc(a) {}
-  ~Timer() { acc += now() - t0; }
+  std::clock_t c0 = std::clock();
+  Timer(double& a, double& c) : acc(a), cpu(c) {}
+  ~Timer() {
+    acc += now() - t0;
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  }
 };
 
 Eigen::Map<const Eigen::VectorXd> asVector(const Ipopt::Number* x, Ipopt::Index n) {
@@ -40,38 +46,41 @@ GaitNlp::GaitNlp(const GaitProblem& problem, const Eigen::VectorXd& x0, Iteratio
   const Eigen::VectorXd& typ = p_.typical();
   pattern_.resize(blocks.size());
   row_scale_ = Eigen::VectorXd::Ones(p_.rows());
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
   Eigen::VectorXd g;
-  Eigen::MatrixXd J, mask;
+  Eigen::MatrixXd J;
   for (size_t b = 0; b < blocks.size(); ++b) {
     const Block& blk = *blocks[b];
-    const Eigen::VectorXd xb0 = blk.gather(x0_);
-    // Pattern: union of the non-zeros at x0 and two random points nearby.
-    blk.jacobian(xb0, g, J);
-    mask = (J.array() != 0.0).cast<double>().matrix();
     // Row scaling from the initial Jacobian, in scaled variables.
+    blk.jacobian(blk.gather(x0_), g, J);
     for (int r = 0; r < blk.rows(); ++r) {
       double m = 0;
       for (int c = 0; c < J.cols(); ++c) m = std::max(m, std::abs(J(r, c)) * typ[blk.vars()[c]]);
       row_scale_[p_.rowOffset(b) + r] = std::clamp(1.0 / std::max(m, 1e-12), 1e-3, 1e2);
     }
-    for (int trial = 0; trial < 2; ++trial) {
-      Eigen::VectorXd xb = xb0;
-      for (int i = 0; i < xb.size(); ++i) xb[i] += 0.1 * uni(rng) * typ[blk.vars()[i]];
-      blk.jacobian(xb, g, J);
-      mask += (J.array() != 0.0).cast<double>().matrix();
-    }
-    for (int r = 0; r < mask.rows(); ++r) {
-      for (int c = 0; c < mask.cols(); ++c) {
-        if (mask(r, c) > 0) {
-          pattern_[b].push_back({r, c});
-          jac_rows_.push_back(p_.rowOffset(b) + r);
-          jac_cols_.push_back(blk.vars()[c]);
-        }
-      }
+    for (const auto& [r, c] : blk.structure().jacobian) {
+      pattern_[b].push_back({r, c});
+      jac_rows_.push_back(p_.rowOffset(b) + r);
+      jac_cols_.push_back(blk.vars()[c]);
     }
   }
+  // Hessian: the union of the blocks' entries in the global lower triangle.
+  std::map<std::pair<int, int>, int> index;
+  auto addHessian = [&](const Block& blk) {
+    std::vector<int> target;
+    for (const auto& [i, j] : blk.structure().hessian) {
+      const int gi = blk.vars()[i], gj = blk.vars()[j];
+      const std::pair<int, int> key(std::max(gi, gj), std::min(gi, gj));
+      auto [it, added] = index.emplace(key, static_cast<int>(hess_rows_.size()));
+      if (added) {
+        hess_rows_.push_back(key.first);
+        hess_cols_.push_back(key.second);
+      }
+      target.push_back(it->second);
+    }
+    hess_target_.push_back(std::move(target));
+  };
+  for (const auto& blk : blocks) addHessian(*blk);
+  for (const auto& c : p_.costs()) addHessian(*c);
 }
 
 bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -79,7 +88,7 @@ bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_j
   n = p_.layout().size();
   m = p_.rows();
   nnz_jac_g = static_cast<Ipopt::Index>(jac_rows_.size());
-  nnz_h_lag = 0;
+  nnz_h_lag = static_cast<Ipopt::Index>(hess_rows_.size());
   index_style = C_STYLE;
   return true;
 }
@@ -97,11 +106,19 @@ bool GaitNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number*
   return true;
 }
 
-bool GaitNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*,
-                                 Ipopt::Number*, Ipopt::Index, bool init_lambda, Ipopt::Number*) {
-  if (init_z || init_lambda) return false;  // primal warm start only
+bool GaitNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
+                                 Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) {
   if (init_x) {
     for (int i = 0; i < n; ++i) x[i] = std::clamp(x0_[i], p_.lower()[i], p_.upper()[i]);
+  }
+  if (init_z) {
+    if (zl0_.size() != n || zu0_.size() != n) return false;
+    std::copy(zl0_.data(), zl0_.data() + n, z_L);
+    std::copy(zu0_.data(), zu0_.data() + n, z_U);
+  }
+  if (init_lambda) {
+    if (lambda0_.size() != m) return false;
+    std::copy(lambda0_.data(), lambda0_.data() + m, lambda);
   }
   return true;
 }
@@ -118,13 +135,13 @@ bool GaitNlp::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_sca
 }
 
 bool GaitNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
-  Timer t(eval_seconds_);
+  Timer t(eval_seconds_, eval_cpu_seconds_);
   obj_value = p_.cost(asVector(x, n));
   return std::isfinite(obj_value);
 }
 
 bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
-  Timer t(eval_seconds_);
+  Timer t(eval_seconds_, eval_cpu_seconds_);
   std::fill(grad_f, grad_f + n, 0.0);
   const Eigen::VectorXd xv = asVector(x, n);
   Eigen::VectorXd g;
@@ -137,7 +154,7 @@ bool GaitNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::N
 }
 
 bool GaitNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) {
-  Timer t(eval_seconds_);
+  Timer t(eval_seconds_, eval_cpu_seconds_);
   const Eigen::VectorXd gv = p_.constraintValues(asVector(x, n));
   std::copy(gv.data(), gv.data() + m, g);
   return gv.allFinite();
@@ -152,7 +169,7 @@ bool GaitNlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::In
     }
     return true;
   }
-  Timer t(eval_seconds_);
+  Timer t(eval_seconds_, eval_cpu_seconds_);
   const Eigen::VectorXd xv = asVector(x, n);
   const auto& blocks = p_.constraints();
   Eigen::VectorXd g;
@@ -174,6 +191,37 @@ bool GaitNlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::In
   return finite;
 }
 
+bool GaitNlp::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+                     const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                     Ipopt::Number* values) {
+  if (!values) {
+    for (int e = 0; e < nele_hess; ++e) {
+      iRow[e] = hess_rows_[e];
+      jCol[e] = hess_cols_[e];
+    }
+    return true;
+  }
+  Timer t(eval_seconds_, eval_cpu_seconds_);
+  std::fill(values, values + nele_hess, 0.0);
+  const Eigen::VectorXd xv = asVector(x, n);
+  Eigen::VectorXd w, h;
+  size_t target = 0;
+  auto accumulate = [&](const Block& blk) {
+    const std::vector<int>& to = hess_target_[target++];
+    if (to.empty() || w.cwiseAbs().maxCoeff() == 0.0) return;
+    blk.hessian(blk.gather(xv), w, h);
+    for (size_t e = 0; e < to.size(); ++e) values[to[e]] += h[static_cast<Eigen::Index>(e)];
+  };
+  const auto& blocks = p_.constraints();
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    w = asVector(lambda + p_.rowOffset(b), blocks[b]->rows());
+    accumulate(*blocks[b]);
+  }
+  w = Eigen::VectorXd::Constant(1, obj_factor);
+  for (const auto& c : p_.costs()) accumulate(*c);
+  return std::all_of(values, values + nele_hess, [](double v) { return std::isfinite(v); });
+}
+
 bool GaitNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
                                     Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number,
                                     Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
@@ -191,11 +239,14 @@ bool GaitNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipo
 }
 
 void GaitNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
-                                const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*,
-                                const Ipopt::Number*, Ipopt::Number, const Ipopt::IpoptData*,
-                                Ipopt::IpoptCalculatedQuantities*) {
+                                const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                                const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number,
+                                const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   status_ = status;
   x_final_ = asVector(x, n);
+  zl_final_ = asVector(z_L, n);
+  zu_final_ = asVector(z_U, n);
+  lambda_final_ = asVector(lambda, m);
 }
 
 }  // namespace hzdhlip::hzd

@@ -1,10 +1,13 @@
 // The Ipopt::TNLP adapter of a GaitProblem.
 //
 // Jacobian: block by block. Each block's local Jacobian comes from forward-mode AD; its
-// sparsity pattern is found once, at construction, as the union of the non-zeros of the
-// local Jacobian at the initial point and at two random perturbations of it (a structural
-// zero is zero everywhere; a non-structural zero at three random points has probability 0).
-// The Hessian is IPOPT's limited-memory quasi-Newton (eval_h is not provided).
+// sparsity pattern is the block's structure (Block::structure(), derived from the block's
+// recorded operations, not sampled), mapped to global rows and columns once.
+// Hessian of the Lagrangian σ ∇²f + Σ λ_r ∇²g_r (with hessian: exact): every block's
+// Hessian entries (from its tape, forward-over-reverse) mapped to the lower triangle of the
+// global matrix once; entries that several blocks share are one IPOPT entry, the blocks'
+// values summed into it. With hessian: limited-memory IPOPT's quasi-Newton is used instead
+// and eval_h is not called.
 //
 // Scaling (nlp_scaling_method user-scaling): variable i is scaled by 1 / typical_i
 // (problem.typical()), and every constraint row by 1 / max_j |∂g/∂x_j| typical_j at the
@@ -52,6 +55,9 @@ class GaitNlp : public Ipopt::TNLP {
   bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
                   Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override;
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
                              Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
@@ -65,10 +71,23 @@ class GaitNlp : public Ipopt::TNLP {
   const Eigen::VectorXd& solution() const { return x_final_; }
   Ipopt::SolverReturn status() const { return status_; }
   int iterations() const { return iterations_; }
-  double evalSeconds() const { return eval_seconds_; }
+  double evalSeconds() const { return eval_seconds_; }        // wall time in our evaluations
+  double evalCpuSeconds() const { return eval_cpu_seconds_; }  // CPU time in them
   int nonZeros() const { return static_cast<int>(jac_rows_.size()); }
-  // Non-zeros of a block's local Jacobian outside its detected pattern (should stay 0).
+  int hessianNonZeros() const { return static_cast<int>(hess_rows_.size()); }
+  // Non-zeros of a block's local Jacobian outside its derived pattern (0 unless a block's
+  // structure is wrong), counted at every eval_jac_g.
   long patternMisses() const { return pattern_misses_; }
+  // Multipliers at the end of the solve (bounds z_L, z_U: n; constraints: m).
+  const Eigen::VectorXd& boundMultipliersLower() const { return zl_final_; }
+  const Eigen::VectorXd& boundMultipliersUpper() const { return zu_final_; }
+  const Eigen::VectorXd& constraintMultipliers() const { return lambda_final_; }
+  // Multipliers to start from (warm start); empty: IPOPT's own initialisation.
+  void setStartingMultipliers(const Eigen::VectorXd& zl, const Eigen::VectorXd& zu, const Eigen::VectorXd& lambda) {
+    zl0_ = zl;
+    zu0_ = zu;
+    lambda0_ = lambda;
+  }
 
  private:
   struct Entry {
@@ -79,10 +98,15 @@ class GaitNlp : public Ipopt::TNLP {
   IterationCallback callback_;
   std::vector<std::vector<Entry>> pattern_;  // per constraint block
   std::vector<int> jac_rows_, jac_cols_;
+  // Hessian: global lower-triangle entries, and for every block (constraints, then costs)
+  // the global entry of each of its local Hessian entries.
+  std::vector<int> hess_rows_, hess_cols_;
+  std::vector<std::vector<int>> hess_target_;
+  Eigen::VectorXd zl0_, zu0_, lambda0_, zl_final_, zu_final_, lambda_final_;
   Eigen::VectorXd row_scale_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
   int iterations_ = 0;
-  double eval_seconds_ = 0;
+  double eval_seconds_ = 0, eval_cpu_seconds_ = 0;
   long pattern_misses_ = 0;
   double start_ = 0;
 };

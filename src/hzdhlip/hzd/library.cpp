@@ -75,7 +75,7 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
                            const LibraryProgress& progress, const IterationCallback& iteration) {
   LibraryResult r;
   r.library.model = biped.name;
-  std::map<int, Eigen::VectorXd> solved;  // speed index -> solution vector
+  std::map<int, GaitSolution> solved;  // speed index -> solution (vector and multipliers)
   std::map<int, Gait> gaits;
   const auto order = solveOrder(speeds);
   // Problems are built up front: a bad request fails before any solve.
@@ -87,17 +87,17 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
     LibraryEntry e;
     e.vx = speeds[st.index];
     // Warm start: the neighbour, or the nearest solved speed.
-    const Eigen::VectorXd* warm = nullptr;
+    const GaitSolution* warm = nullptr;
     if (st.neighbour >= 0 && solved.count(st.neighbour)) {
       warm = &solved.at(st.neighbour);
       e.warm_vx = speeds[st.neighbour];
     } else {
       double best = 1e300;
-      for (const auto& [i, x] : solved) {
+      for (const auto& [i, sol] : solved) {
         const double d = std::abs(speeds[i] - e.vx);
         if (d < best) {
           best = d;
-          warm = &x;
+          warm = &sol;
           e.warm_vx = speeds[i];
         }
       }
@@ -105,7 +105,8 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
     e.warm_started = warm != nullptr;
     if (progress) progress(position, static_cast<int>(order.size()), e, false);
     SolveOptions so;
-    so.warm_start = warm;
+    so.warm_start = warm ? &warm->x : nullptr;
+    so.warm_multipliers = warm ? &warm->multipliers : nullptr;
     so.progress = iteration;
     e.solution = solveGait(p, so);
     if (!e.solution.success && warm) {
@@ -114,7 +115,7 @@ LibraryResult buildLibrary(const Biped& biped, const HzdConfig& config, const st
       e.solution = solveGait(p, so);
     }
     if (e.solution.success) {
-      solved[st.index] = e.solution.x;
+      solved[st.index] = e.solution;
       gaits[st.index] = toGait(p, e.solution);
     } else {
       r.failed.push_back(e.vx);
@@ -227,6 +228,7 @@ LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const G
   struct Solved {
     double vx;
     Eigen::VectorXd x;
+    Multipliers multipliers;
     Gait gait;
   };
   std::vector<Solved> solved;
@@ -253,7 +255,10 @@ LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const G
     if (progress) progress(position, total, e, false);
     SolveOptions so;
     so.progress = iteration;
-    if (from_solved >= 0) so.warm_start = &solved[from_solved].x;
+    if (from_solved >= 0) {
+      so.warm_start = &solved[from_solved].x;
+      so.warm_multipliers = &solved[from_solved].multipliers;
+    }
     if (from_existing >= 0) so.init_gait = &existing.gaits[from_existing];
     e.solution = solveGait(p, so);
     if (!e.solution.success) {
@@ -263,7 +268,7 @@ LibraryResult extendLibrary(const Biped& biped, const HzdConfig& config, const G
       e.solution = solveGait(p, so);
     }
     if (e.solution.success) {
-      solved.push_back({e.vx, e.solution.x, toGait(p, e.solution)});
+      solved.push_back({e.vx, e.solution.x, e.solution.multipliers, toGait(p, e.solution)});
     } else {
       r.failed.push_back(e.vx);
     }

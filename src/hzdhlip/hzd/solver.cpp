@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include "hzdhlip/hzd/initial_guess.hpp"
 #include "hzdhlip/util/error.hpp"
@@ -55,6 +56,7 @@ IterationCallback stderrProgress(const std::string& prefix) {
 GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   const HzdConfig& c = p.config();
   const double t0 = now();
+  const std::clock_t c0 = std::clock();
   Eigen::VectorXd x0;
   if (o.warm_start) {
     if (o.warm_start->size() != p.layout().size()) {
@@ -80,6 +82,12 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
     return true;
   };
   Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(p, x0, cb);
+  const Multipliers* duals = o.warm_start ? o.warm_multipliers : nullptr;
+  if (duals && (duals->z_lower.size() != p.layout().size() || duals->z_upper.size() != p.layout().size() ||
+                duals->constraints.size() != p.rows())) {
+    duals = nullptr;  // of another layout: a primal warm start only
+  }
+  if (duals) nlp->setStartingMultipliers(duals->z_lower, duals->z_upper, duals->constraints);
 
   // No console journal: stdout stays clean for --json. IPOPT's own log, if asked for, to stderr.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
@@ -89,7 +97,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   auto& opt = *app->Options();
   opt.SetStringValue("sb", "yes");
   opt.SetIntegerValue("print_level", c.print_level);
-  opt.SetStringValue("hessian_approximation", "limited-memory");
+  opt.SetStringValue("hessian_approximation", c.hessian);
   opt.SetIntegerValue("limited_memory_max_history", c.lbfgs_memory);
   opt.SetStringValue("linear_solver", c.linear_solver);
   opt.SetStringValue("nlp_scaling_method", "user-scaling");
@@ -98,7 +106,8 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   opt.SetNumericValue("constr_viol_tol", c.constraint_tolerance);
   opt.SetNumericValue("acceptable_constr_viol_tol", c.constraint_tolerance);
   opt.SetIntegerValue("max_iter", c.max_iterations);
-  opt.SetStringValue("mu_strategy", "adaptive");
+  opt.SetStringValue("mu_strategy", c.mu_strategy);
+  if (c.linear_solver == "mumps") opt.SetIntegerValue("mumps_pivot_order", c.mumps_pivot_order);
   // Exact bounds: no relaxation, so the point IPOPT returns satisfies them as given.
   opt.SetNumericValue("bound_relax_factor", 0.0);
   if (o.warm_start || o.init_gait) {
@@ -110,6 +119,15 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
     opt.SetNumericValue("bound_frac", 1e-6);
     opt.SetNumericValue("slack_bound_push", 1e-6);
     opt.SetNumericValue("slack_bound_frac", 1e-6);
+  }
+  if (duals) {
+    // A primal-dual warm start: IPOPT takes the multipliers too, pushed off zero as little.
+    opt.SetStringValue("warm_start_init_point", "yes");
+    opt.SetNumericValue("warm_start_bound_push", 1e-6);
+    opt.SetNumericValue("warm_start_bound_frac", 1e-6);
+    opt.SetNumericValue("warm_start_slack_bound_push", 1e-6);
+    opt.SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+    opt.SetNumericValue("warm_start_mult_bound_push", 1e-6);
   }
   for (const auto& [k, v] : c.ipopt) {
     // Numbers, integers or strings, as IPOPT registered them.
@@ -131,11 +149,16 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
 
   GaitSolution s;
   s.seconds = now() - t0;
+  s.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   s.eval_seconds = nlp->evalSeconds();
+  s.eval_cpu_seconds = nlp->evalCpuSeconds();
   s.iterations = nlp->iterations();
   s.variables = p.layout().size();
   s.constraints = p.rows();
   s.jacobian_nonzeros = nlp->nonZeros();
+  s.pattern_misses = nlp->patternMisses();
+  s.hessian_nonzeros = c.hessian == "exact" ? nlp->hessianNonZeros() : 0;
+  s.multipliers = {nlp->boundMultipliersLower(), nlp->boundMultipliersUpper(), nlp->constraintMultipliers()};
   s.x = nlp->solution().size() == p.layout().size() ? nlp->solution() : x0;
   s.ipopt_status = nlp->solution().size() ? returnName(nlp->status()) : "Not_Run";
   const auto viol = p.maxViolation(s.x);

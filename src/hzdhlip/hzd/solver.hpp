@@ -10,8 +10,17 @@
 
 namespace hzdhlip::hzd {
 
+// IPOPT's multipliers at a solution: of the variable bounds (lower, upper; n each) and of
+// the constraint rows (m).
+struct Multipliers {
+  Eigen::VectorXd z_lower, z_upper, constraints;
+};
+
 struct SolveOptions {
   const Eigen::VectorXd* warm_start = nullptr;  // a full decision vector of the same layout
+  // With warm_start: its multipliers (a neighbour's solution), so that IPOPT starts from the
+  // primal-dual point (warm_start_init_point) with the barrier parameter warm_mu_init.
+  const Multipliers* warm_multipliers = nullptr;
   const Gait* init_gait = nullptr;              // else a gait file's trajectories
   IterationCallback progress;                   // per iteration (e.g. stderrProgress())
 };
@@ -24,12 +33,16 @@ struct GaitSolution {
   bool success = false;
   int iterations = 0;
   double seconds = 0;          // wall time of the solve [s]
-  double eval_seconds = 0;     // of which in our function and derivative evaluations [s]
+  double cpu_seconds = 0;      // CPU time of the process during the solve [s]
+  double eval_seconds = 0;     // of the wall time, in our function and derivative evaluations [s]
+  double eval_cpu_seconds = 0;  // of the CPU time, in them [s]
   double constraint_violation = 0;  // largest absolute violation (constraints and bounds), unscaled
   std::string violation_where;
   double cost = 0;
-  int variables = 0, constraints = 0, jacobian_nonzeros = 0;
+  int variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
+  long pattern_misses = 0;     // Jacobian non-zeros outside the derived pattern, over the solve (0)
   Eigen::VectorXd x;           // the final decision vector (also on failure)
+  Multipliers multipliers;     // IPOPT's at x (empty when IPOPT did not run)
 };
 
 // Builds the initial guess (warm start, gait file, or kinematicGuess), runs IPOPT with the

@@ -1,0 +1,193 @@
+// The gait NLP's derivatives as IPOPT sees them: every block's exact Hessian (tape,
+// forward-over-reverse) against central differences of its exact Jacobian, and the
+// assembled NLP (GaitNlp) against finite differences of its own eval_g / eval_f: eval_jac_g,
+// eval_grad_f and eval_h on the global sparsity patterns, whose derived structure must hold
+// every non-zero (patternMisses() stays 0).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "hzdhlip/hzd/initial_guess.hpp"
+#include "hzdhlip/hzd/ipopt_nlp.hpp"
+#include "hzdhlip/hzd/problem.hpp"
+#include "hzdhlip/hzd/robot.hpp"
+
+namespace hzdhlip::hzd {
+namespace {
+
+const Biped& adam() {
+  static const Biped b = loadBiped(defaultRobotConfigPath());
+  return b;
+}
+
+HzdConfig smallConfig() {
+  HzdConfig c;
+  c.intervals = 2;
+  c.bezier_degree = 3;
+  return c;
+}
+
+// The initial guess perturbed by 2 % of each variable's typical magnitude.
+Eigen::VectorXd perturbedGuess(const GaitProblem& p, unsigned seed) {
+  Eigen::VectorXd x = kinematicGuess(p);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
+  return x;
+}
+
+// Every block: Σ w_r ∇²g_r from the tape = central differences of wᵀJ (J exact), at random
+// weights; entries outside the block's derived Hessian pattern are zero; the Jacobian's
+// non-zeros lie in its derived pattern.
+TEST(HzdDerivatives, EveryBlockHessianMatchesFiniteDifferencesOfItsJacobian) {
+  const GaitProblem p(adam(), smallConfig(), 0.2);
+  const Eigen::VectorXd x = perturbedGuess(p, 7);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  std::vector<const Block*> blocks;
+  for (const auto& b : p.constraints()) blocks.push_back(b.get());
+  for (const auto& b : p.costs()) blocks.push_back(b.get());
+  std::set<std::string> with_hessian;
+  for (const Block* b : blocks) {
+    const Eigen::VectorXd xb = b->gather(x);
+    const int nv = static_cast<int>(xb.size());
+    Eigen::VectorXd w(b->rows());
+    for (int r = 0; r < w.size(); ++r) w[r] = uni(rng);
+    Eigen::VectorXd g, h;
+    Eigen::MatrixXd J;
+    b->hessian(xb, w, h);
+    const auto& pattern = b->structure().hessian;
+    ASSERT_EQ(h.size(), static_cast<Eigen::Index>(pattern.size())) << b->name();
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nv, nv);
+    for (size_t e = 0; e < pattern.size(); ++e) {
+      H(pattern[e].first, pattern[e].second) += h[static_cast<Eigen::Index>(e)];
+      if (pattern[e].first != pattern[e].second) H(pattern[e].second, pattern[e].first) += h[static_cast<Eigen::Index>(e)];
+    }
+    Eigen::MatrixXd Hfd(nv, nv);
+    for (int c = 0; c < nv; ++c) {
+      const double step = 1e-6 * std::max(1.0, std::abs(xb[c]));
+      Eigen::VectorXd xp = xb, xm = xb;
+      xp[c] += step;
+      xm[c] -= step;
+      b->jacobian(xp, g, J);
+      const Eigen::VectorXd gp = J.transpose() * w;
+      b->jacobian(xm, g, J);
+      Hfd.col(c) = (gp - J.transpose() * w) / (2 * step);
+    }
+    const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
+    EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-5 * scale) << b->name();
+    if (!pattern.empty()) with_hessian.insert(b->name().substr(0, b->name().find('[')));
+
+    b->jacobian(xb, g, J);
+    Eigen::MatrixXd outside = J;
+    for (const auto& [r, c] : b->structure().jacobian) outside(r, c) = 0;
+    EXPECT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << b->name() << ": a Jacobian non-zero outside the pattern";
+  }
+  // The non-linear kinds were covered; the linear ones (collocation, friction, swing
+  // progress) have no Hessian entries.
+  for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "swing_foot", "com_tracking",
+                        "impact", "relabel", "touchdown", "hlip_pre_impact", "cost"}) {
+    EXPECT_TRUE(with_hessian.count(k)) << "no Hessian entries in blocks of kind " << k;
+  }
+  for (const char* k : {"collocation", "friction", "impulse_friction", "swing_progress"}) {
+    EXPECT_FALSE(with_hessian.count(k)) << k << " is linear but has Hessian entries";
+  }
+}
+
+// The assembled NLP against its own function values, at two random points (the Hessian at one).
+TEST(HzdNlp, AssembledDerivativesMatchFiniteDifferencesOfTheNlp) {
+  const GaitProblem p(adam(), smallConfig(), 0.2);
+  for (unsigned seed : {1u, 2u}) {
+    const Eigen::VectorXd x = perturbedGuess(p, seed);
+    GaitNlp nlp(p, x, nullptr);
+    Ipopt::Index n, m, nj, nh;
+    Ipopt::TNLP::IndexStyleEnum style;
+    ASSERT_TRUE(nlp.get_nlp_info(n, m, nj, nh, style));
+    ASSERT_EQ(n, p.layout().size());
+    ASSERT_GT(nh, 0);
+    std::vector<Ipopt::Index> jr(nj), jc(nj), hr(nh), hc(nh);
+    ASSERT_TRUE(nlp.eval_jac_g(n, x.data(), true, m, nj, jr.data(), jc.data(), nullptr));
+    ASSERT_TRUE(nlp.eval_h(n, x.data(), true, 1.0, m, nullptr, true, nh, hr.data(), hc.data(), nullptr));
+    for (int e = 0; e < nh; ++e) ASSERT_GE(hr[e], hc[e]) << "Hessian entry above the diagonal";
+    std::set<std::pair<int, int>> unique;
+    for (int e = 0; e < nh; ++e) unique.emplace(hr[e], hc[e]);
+    EXPECT_EQ(static_cast<int>(unique.size()), nh) << "duplicate Hessian entries";
+
+    auto evalG = [&](const Eigen::VectorXd& xv) {
+      Eigen::VectorXd g(m);
+      EXPECT_TRUE(nlp.eval_g(n, xv.data(), true, m, g.data()));
+      return g;
+    };
+    auto evalF = [&](const Eigen::VectorXd& xv) {
+      double f = 0;
+      EXPECT_TRUE(nlp.eval_f(n, xv.data(), true, f));
+      return f;
+    };
+    // Jacobian and gradient values, densified.
+    Eigen::VectorXd jv(nj), grad(n);
+    ASSERT_TRUE(nlp.eval_jac_g(n, x.data(), true, m, nj, nullptr, nullptr, jv.data()));
+    ASSERT_TRUE(nlp.eval_grad_f(n, x.data(), true, grad.data()));
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+    for (int e = 0; e < nj; ++e) J(jr[e], jc[e]) += jv[e];
+    // Central differences of eval_g and eval_f, column by column.
+    Eigen::MatrixXd Jfd(m, n);
+    Eigen::VectorXd gfd(n);
+    for (int c = 0; c < n; ++c) {
+      const double step = 1e-6 * std::max(1.0, std::abs(x[c]));
+      Eigen::VectorXd xp = x, xm = x;
+      xp[c] += step;
+      xm[c] -= step;
+      Jfd.col(c) = (evalG(xp) - evalG(xm)) / (2 * step);
+      gfd[c] = (evalF(xp) - evalF(xm)) / (2 * step);
+    }
+    for (int r = 0; r < m; ++r) {
+      const double scale = std::max(1.0, Jfd.row(r).cwiseAbs().maxCoeff());
+      EXPECT_LE((J.row(r) - Jfd.row(r)).cwiseAbs().maxCoeff(), 1e-6 * scale) << "eval_jac_g row " << r;
+    }
+    EXPECT_LE((grad - gfd).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, gfd.cwiseAbs().maxCoeff())) << "eval_grad_f";
+
+    EXPECT_EQ(nlp.patternMisses(), 0);
+    if (seed != 1) continue;
+    // Hessian of the Lagrangian σ f + λᵀg against central differences of its gradient
+    // σ ∇f + Jᵀλ (eval_grad_f, eval_jac_g; both checked above).
+    std::mt19937 rng(seed + 100);
+    std::uniform_real_distribution<double> uni(-1, 1);
+    Eigen::VectorXd lambda(m);
+    for (int r = 0; r < m; ++r) lambda[r] = uni(rng);
+    const double sigma = 0.7;
+    auto gradL = [&](const Eigen::VectorXd& xv) {
+      Eigen::VectorXd gf(n), v(nj);
+      EXPECT_TRUE(nlp.eval_grad_f(n, xv.data(), true, gf.data()));
+      EXPECT_TRUE(nlp.eval_jac_g(n, xv.data(), true, m, nj, nullptr, nullptr, v.data()));
+      Eigen::VectorXd out = sigma * gf;
+      for (int e = 0; e < nj; ++e) out[jc[e]] += v[e] * lambda[jr[e]];
+      return out;
+    };
+    Eigen::VectorXd hv(nh);
+    ASSERT_TRUE(nlp.eval_h(n, x.data(), true, sigma, m, lambda.data(), true, nh, nullptr, nullptr, hv.data()));
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    for (int e = 0; e < nh; ++e) {
+      H(hr[e], hc[e]) += hv[e];
+      if (hr[e] != hc[e]) H(hc[e], hr[e]) += hv[e];
+    }
+    Eigen::MatrixXd Hfd(n, n);
+    for (int c = 0; c < n; ++c) {
+      const double step = 1e-6 * std::max(1.0, std::abs(x[c]));
+      Eigen::VectorXd xp = x, xm = x;
+      xp[c] += step;
+      xm[c] -= step;
+      Hfd.col(c) = (gradL(xp) - gradL(xm)) / (2 * step);
+    }
+    const double hscale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
+    EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-5 * hscale) << "eval_h";
+    // Nothing outside the pattern: the finite differences vanish off the global pattern.
+    Eigen::MatrixXd off = Hfd;
+    for (int e = 0; e < nh; ++e) off(hr[e], hc[e]) = off(hc[e], hr[e]) = 0;
+    EXPECT_LE(off.cwiseAbs().maxCoeff(), 1e-5 * hscale) << "Hessian non-zero outside the pattern";
+    EXPECT_EQ(nlp.patternMisses(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace hzdhlip::hzd
