@@ -46,9 +46,9 @@ struct GaitSolution {
 };
 
 // Builds the initial guess (warm start, gait file, or kinematicGuess), runs IPOPT with the
-// config's options (MUMPS, limited-memory Hessian, user scaling) and recomputes the
-// violation at the result. IPOPT prints nothing on stdout; with config.print_level > 0 its
-// own log goes to stderr.
+// config's options (MUMPS, the exact or the limited-memory Hessian, user scaling) and
+// recomputes the violation at the result. IPOPT prints nothing on stdout; with
+// config.print_level > 0 its own log goes to stderr.
 GaitSolution solveGait(const GaitProblem& problem, const SolveOptions& options = {});
 
 // The gait file content of a solution (node trajectories, Bézier outputs, COM relative to
