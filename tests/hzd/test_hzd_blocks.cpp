@@ -12,22 +12,14 @@
 #include "hzdhlip/hzd/library.hpp"
 #include "hzdhlip/hzd/problem.hpp"
 #include "hzdhlip/hzd/robot.hpp"
+#include "hzd/small_problem.hpp"
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
 
-const Biped& adam() {
-  static const Biped b = loadBiped(defaultRobotConfigPath());
-  return b;
-}
-
-HzdConfig smallConfig() {
-  HzdConfig c;
-  c.intervals = 2;
-  c.bezier_degree = 3;
-  return c;
-}
+using fixtures::adam;
+using fixtures::smallConfig;
 
 TEST(HzdBiped, AdamHasFourteenOutputsForFourteenActuators) {
   const Biped& b = adam();

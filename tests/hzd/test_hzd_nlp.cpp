@@ -12,21 +12,13 @@
 #include "hzdhlip/hzd/ipopt_nlp.hpp"
 #include "hzdhlip/hzd/problem.hpp"
 #include "hzdhlip/hzd/robot.hpp"
+#include "hzd/small_problem.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
 
-const Biped& adam() {
-  static const Biped b = loadBiped(defaultRobotConfigPath());
-  return b;
-}
-
-HzdConfig smallConfig() {
-  HzdConfig c;
-  c.intervals = 2;
-  c.bezier_degree = 3;
-  return c;
-}
+using fixtures::adam;
+using fixtures::smallConfig;
 
 // The initial guess perturbed by 2 % of each variable's typical magnitude.
 Eigen::VectorXd perturbedGuess(const GaitProblem& p, unsigned seed) {
