@@ -43,16 +43,17 @@ def test_exception_in_callback_is_raised():
         raise AssertionError("the callback's exception was swallowed")
 
 
-def test_warm_start_at_a_solution_stays_there(library):
-    # The bundled library was solved with these options; started at its 0.3 m/s gait with a
-    # small monotone barrier parameter, the optimiser is at a solution already (docs/hzd.md).
+def test_warm_start_at_a_solution_stays_there():
+    # Started at a gait this solver has just solved, with a small monotone barrier parameter,
+    # the optimiser is at a solution already: few iterations, the same outputs (docs/hzd.md).
     config = coarse()
+    cold = hzdhlip.solve_gait(0.3, config)
+    assert cold["success"], cold["status"]
     config.warm_mu_strategy = "monotone"
     config.warm_mu_init = 1e-6
-    gait = next(g for g in library if abs(g.vx - 0.3) < 1e-9)
     iterations = []
-    r = hzdhlip.solve_gait(gait.vx, config, init=gait, progress=lambda info: iterations.append(info["iteration"]))
+    r = hzdhlip.solve_gait(0.3, config, init=cold["gait"], progress=lambda info: iterations.append(info["iteration"]))
     assert r["success"], r["status"]
-    assert r["iterations"] < 50 and len(iterations) >= r["iterations"]
+    assert r["iterations"] < min(50, cold["iterations"]) and len(iterations) >= r["iterations"]
     for tau in (0.0, 0.5, 1.0):
-        assert abs(r["gait"].outputs(tau) - gait.outputs(tau)).max() < 1e-3
+        assert abs(r["gait"].outputs(tau) - cold["gait"].outputs(tau)).max() < 1e-3

@@ -25,9 +25,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 echo "== hzdhlip --version, hzdhlip.pc =="
-"$prefix/bin/hzdhlip" --version | grep -qx "hzdhlip $(cache CMAKE_PROJECT_VERSION)" || fail "--version"
+"$prefix/bin/hzdhlip" --version | grep -x >/dev/null "hzdhlip $(cache CMAKE_PROJECT_VERSION)" || fail "--version"
 export PKG_CONFIG_PATH=$libdir/pkgconfig
-pkg-config --modversion hzdhlip | grep -qx "$(cache CMAKE_PROJECT_VERSION)" || fail "hzdhlip.pc version"
+pkg-config --modversion hzdhlip | grep -x >/dev/null "$(cache CMAKE_PROJECT_VERSION)" || fail "hzdhlip.pc version"
 # The same downstream program, compiled with pkg-config's flags instead of CMake.
 # shellcheck disable=SC2046
 c++ -std=c++20 -O1 tests/install/downstream/main.cpp $(pkg-config --cflags --libs hzdhlip) -Wl,-rpath,"$libdir" \
@@ -41,7 +41,7 @@ if grep -E 'ipopt|glfw|libGL|hzdhlip_(hzd|sim|viz)' "$work/downstream/CMakeFiles
    ldd "$work/downstream/walk_core" | grep -E 'ipopt|glfw|libGL|libOpenGL|hzdhlip_(hzd|sim|viz)'; then
   fail "hzdhlip::core brought the optimiser or GL onto the link line"
 fi
-ldd "$work/downstream/walk_core" | grep -q "$libdir/libhzdhlip_core.so" || fail "walk_core does not use the installed library"
+ldd "$work/downstream/walk_core" | grep -F "$libdir/libhzdhlip_core.so" >/dev/null || fail "walk_core does not use the installed library"
 (cd "$work" && ./downstream/walk_core 3) | tee "$work/walk_core.json"
 
 echo "== Python: the example of docs/python.md and the pytest suite =="
