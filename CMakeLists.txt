@@ -12,6 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HZDHLIP_BUILD_TESTS "Build the unit tests" ON)
 option(HZDHLIP_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (scripts/test_sanitize.sh
+# builds RelWithDebInfo with it in build-asan/). Any UB report aborts the program.
+option(HZDHLIP_SANITIZE "ASan+UBSan" OFF)
+if(HZDHLIP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Debian's mujocoConfig.cmake names include paths of packages it does not depend on
 # (libqhull_r), so the library is found directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
