@@ -12,9 +12,11 @@
 #include <thread>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "setup_options.hpp"
 #include "hzdhlip/eval/sweep.hpp"
 #include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
 
@@ -35,11 +37,14 @@ RunFn setupEval(CLI::App& sub) {
   addSetupOptions(sub, o->setup);
   sub.add_flag("--json", o->json, "Print one JSON object on stdout");
   return [o]() {
+    requireInputFile("", o->sweep);
+    requireOutputFile("--out", o->out);
     const eval::Sweep sweep = eval::loadSweep(o->sweep);
     const auto specs = eval::expand(sweep);
-    // Every scenario is parsed up front, so a bad value fails before any run.
-    for (const auto& s : specs) sim::parseScenario(s.scenario_yaml, s.scenario_name);
     const sim::SimSetup setup = loadSetup(o->setup);
+    // Every scenario is parsed up front and its pushes found in the model, so a bad value
+    // fails before any run.
+    for (const auto& s : specs) sim::ScenarioPushes(setup.mj.get(), sim::parseScenario(s.scenario_yaml, s.scenario_name), 1);
     auto run = [&](const eval::RunSpec& spec) {
       const sim::Scenario sc = sim::parseScenario(spec.scenario_yaml, spec.scenario_name);
       const sim::SimResult r = sim::simulate(setup, sc);

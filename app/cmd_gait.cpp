@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "hzdhlip/hzd/config.hpp"
 #include "hzdhlip/hzd/initial_guess.hpp"
 #include "hzdhlip/hzd/problem.hpp"
@@ -34,7 +35,14 @@ RunFn setupGait(CLI::App& sub) {
   sub.add_option("--out", o->out, "Gait file to write (.yaml or .json), only on success")->required();
   sub.add_flag("--json", o->json, "Print one JSON summary on stdout");
   return [o]() {
+    // Every path and option is checked before the (long) solve.
+    for (const auto& [opt, file] : {std::pair{"--config", o->config}, std::pair{"--robot", o->robot},
+                                    std::pair{"--model", o->model}, std::pair{"--init", o->init}}) {
+      requireInputFile(opt, file);
+    }
+    requireOutputFile("--out", o->out);
     const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
+    hzd::checkIpoptOptions(config);
     const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);
     const hzd::GaitProblem problem(biped, config, o->vx);
     Gait init;

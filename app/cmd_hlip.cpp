@@ -71,6 +71,16 @@ int runHlip(const HlipOptions& o) {
   const Eigen::Vector2d eig = h.closedLoopEigenvalues(K);
   const HlipOrbitState p1 = h.orbitP1(o.vx);
   const HlipP2Orbit p2 = h.orbitP2(o.vy, o.width);
+  // Extreme but accepted values (z0 = 1e300) can still underflow a term: no inf/NaN reported.
+  const double shown[] = {h.lambda(), A(0, 0), A(0, 1), A(1, 0), A(1, 1), B(0), B(1), K(0), K(1),
+                          eig(0), eig(1), p1.p, p1.v, p1.u, p2.left.p, p2.left.v, p2.left.u,
+                          p2.right.p, p2.right.v, p2.right.u};
+  for (const double x : shown) {
+    if (!std::isfinite(x)) {
+      throw InputError(fmt::format("--z0 {} --tssp {} --tdsp {} --g {}: the H-LIP has no finite step-to-step map "
+                                   "at these values (expected physical magnitudes)", o.z0, o.tssp, o.tdsp, o.g));
+    }
+  }
 
   if (o.json) {
     nlohmann::ordered_json j;

@@ -8,9 +8,11 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "hzdhlip/hzd/config.hpp"
 #include "hzdhlip/hzd/library.hpp"
 #include "hzdhlip/hzd/robot.hpp"
+#include "hzdhlip/hzd/solver.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 #include "hzdhlip/util/error.hpp"
 
@@ -44,8 +46,15 @@ RunFn setupLibrary(CLI::App& sub) {
   sub.add_option("--out", o->out, "Library file to write (.yaml or .json), only when all speeds solve")->required();
   sub.add_flag("--json", o->json, "Print one JSON summary on stdout");
   return [o]() {
+    // Every path and option is checked before the (long) solves.
+    for (const auto& [opt, file] : {std::pair{"--config", o->config}, std::pair{"--robot", o->robot},
+                                    std::pair{"--model", o->model}, std::pair{"--init", o->init}}) {
+      requireInputFile(opt, file);
+    }
+    requireOutputFile("--out", o->out);
     const auto speeds = hzd::parseSpeedRange(o->vx);
     const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
+    hzd::checkIpoptOptions(config);
     const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);
     const auto ext = std::filesystem::path(o->out).extension().string();
     if (ext != ".yaml" && ext != ".yml" && ext != ".json") {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "hzdhlip/dynamics/algorithms.hpp"
 #include "hzdhlip/dynamics/model.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
@@ -22,6 +23,7 @@ RunFn setupModel(CLI::App& sub) {
   sub.add_option("--model", o->model, "MuJoCo model (MJCF)")->capture_default_str();
   sub.add_flag("--json", o->json, "Print one JSON object on stdout");
   return [o]() {
+    requireInputFile("--model", o->model);
     auto mj = loadMujocoModel(o->model);
     const dyn::Model model = dyn::buildModel(mj.get());
     // Standing posture: the keyframe "stand" if the model has one, else qpos0.

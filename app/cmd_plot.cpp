@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "hzdhlip/gait/gait.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/viz/plots.hpp"
@@ -31,14 +32,25 @@ RunFn setupPlot(CLI::App& sub) {
   sub.add_option("--out", o->out, "Output directory (created if needed)")->required();
   sub.add_flag("--json", o->json, "Print one JSON object on stdout");
   return [o]() {
+    namespace fs = std::filesystem;
+    requireInputFile("", o->gait);
+    requireOutputDir("--out", o->out);
     const Gait gait = loadGait(o->gait);
+    // A directory this command creates is removed again if plotting fails.
+    std::vector<fs::path> created;
+    for (fs::path p = fs::absolute(o->out); !p.empty() && !fs::exists(p); p = p.parent_path()) created.push_back(p);
     std::error_code ec;
-    std::filesystem::create_directories(o->out, ec);
-    if (!std::filesystem::is_directory(o->out)) {
-      throw InputError("--out " + o->out + ": cannot create the directory" +
-                       (ec ? ": " + ec.message() : ""));
+    fs::create_directories(o->out, ec);
+    if (!fs::is_directory(o->out)) {
+      throw InputError("--out " + o->out + ": cannot create the directory" + (ec ? ": " + ec.message() : ""));
     }
-    const auto files = viz::plotGait(o->out, gait);
+    std::vector<fs::path> files;
+    try {
+      files = viz::plotGait(o->out, gait);
+    } catch (...) {
+      for (const auto& p : created) fs::remove(p, ec);  // innermost first; only if empty
+      throw;
+    }
     if (o->json) {
       nlohmann::ordered_json j;
       j["gait"] = o->gait;

@@ -33,6 +33,7 @@
 #include <regex>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "setup_options.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
@@ -106,6 +107,8 @@ RunFn setupSim(CLI::App& sub) {
   sub.add_flag("--json", o->json, "Print one JSON object on stdout");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   return [o]() {
+    requireInputFile("", o->scenario);
+    requireOutputFile("--log", o->log);
     while (o->plots.size() > 1 && o->plots.back() == '/') o->plots.pop_back();
     const bool want_video = !o->video.empty(), want_tiles = !o->tiles.empty(), want_plots = !o->plots.empty();
     const auto [vw, vh] = parseVideoSize(o->video_size);
@@ -219,7 +222,7 @@ RunFn setupSim(CLI::App& sub) {
     j["realtime_factor"] = r.realtime_factor;
     j["control_us_mean"] = r.control_us_mean;
     j["control_us_max"] = r.control_us_max;
-    if (r.est_position_rms >= 0) {
+    if (!(r.est_position_rms < 0)) {  // a NaN estimate still shows (null)
       // estimator: kalman — RMS errors of the estimate against the truth, from metrics_start.
       j["estimator"] = {{"position_rms", r.est_position_rms},
                         {"velocity_rms", r.est_velocity_rms},
@@ -247,7 +250,7 @@ RunFn setupSim(CLI::App& sub) {
     }
     std::cout << "  real-time factor " << r.realtime_factor << ", control tick " << r.control_us_mean
               << " us mean, " << r.control_us_max << " us max\n";
-    if (r.est_position_rms >= 0) {
+    if (!(r.est_position_rms < 0)) {  // a NaN estimate still shows (null)
       std::cout << "  estimate RMS error: position " << r.est_position_rms << " m, velocity " << r.est_velocity_rms
                 << " m/s, orientation " << r.est_orientation_rms << " rad\n";
     }

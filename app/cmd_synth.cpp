@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "hzdhlip/control/gait_synth.hpp"
 #include "hzdhlip/dynamics/model.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
@@ -35,6 +36,8 @@ RunFn setupSynth(CLI::App& sub) {
   sub.add_option("--clearance", o->p.clearance, "Swing-foot apex [m]")->capture_default_str();
   sub.add_option("--arm-swing", o->p.arm_swing, "Shoulder pitch per swing-foot x [rad/m]")->capture_default_str();
   return [o]() {
+    requireInputFile("--robot", o->robot);
+    requireOutputFile("--out", o->out);
     if (!(o->vx_step > 0) || !(o->vx_max >= o->vx_min)) {
       throw InputError("--vx-step: expected a positive step and --vx-max >= --vx-min");
     }

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "hzdhlip/model/mujoco_messages.hpp"
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::app {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("hzdhlip");
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("%^[%l]%$ %v");
+  // MuJoCo's warnings into that log, none on stdout, no MUJOCO_LOG.TXT.
+  hzdhlip::installMujocoMessageHandlers();
 
   CLI::App app{"hzdhlip: HZD gait generation and H-LIP stabilised walking for point-foot bipeds"};
   app.require_subcommand(1);
@@ -36,6 +39,19 @@ int main(int argc, char** argv) {
     runs.emplace_back(sub, spec.setup(*sub));
   }
 
+  // The first word that is not a flag must name a subcommand.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    if (std::none_of(registry.begin(), registry.end(), [&](const CommandSpec& c) { return c.name == word; })) {
+      std::string names;
+      for (const auto& spec : registry) names += (names.empty() ? "" : ", ") + spec.name;
+      std::cerr << "hzdhlip: error: unknown subcommand '" << word << "' (expected one of: " << names
+                << "; see hzdhlip --help)\n";
+      return kExitBadInput;
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +72,9 @@ int main(int argc, char** argv) {
     return kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "hzdhlip: error: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (...) {
+    std::cerr << "hzdhlip: error: unknown exception\n";
     return kExitFailure;
   }
   return kExitBadInput;

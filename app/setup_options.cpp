@@ -1,5 +1,7 @@
 #include "setup_options.hpp"
 
+#include "input_paths.hpp"
+
 namespace hzdhlip::app {
 
 void addSetupOptions(CLI::App& sub, SetupOptions& o) {
@@ -10,6 +12,10 @@ void addSetupOptions(CLI::App& sub, SetupOptions& o) {
 }
 
 sim::SimSetup loadSetup(const SetupOptions& o) {
+  requireInputFile("--library", o.library);
+  requireInputFile("--model", o.model);
+  requireInputFile("--robot", o.robot);
+  requireInputFile("--controller", o.controller);
   return sim::loadSimSetup(o.model, o.robot, o.library, o.controller);
 }
 

@@ -43,6 +43,14 @@ void HlipParams::validate() const {
     throw InputError("HlipParams: t_dsp: expected a non-negative number, got " +
                      numberText(t_dsp));
   }
+  // The map's entries grow as e^{λ T_S}; past λ T_S = kMaxLambdaTssp (e^30 ≈ 1e13) the orbit
+  // and the gains, differences of such terms, keep fewer than 3 of double's 16 digits.
+  const double lt = std::sqrt(g / z0) * t_ssp;
+  if (!(lt <= kMaxLambdaTssp)) {
+    throw InputError("HlipParams: t_ssp: expected sqrt(g/z0) t_ssp <= " + numberText(kMaxLambdaTssp) +
+                     " (t_ssp <= " + numberText(kMaxLambdaTssp / std::sqrt(g / z0)) + " s at z0 = " +
+                     numberText(z0) + " m), got t_ssp = " + numberText(t_ssp) + " s (" + numberText(lt) + ")");
+  }
 }
 
 Hlip::Hlip(const HlipParams& params) : params_(params) {

@@ -19,6 +19,10 @@
 
 namespace hzdhlip {
 
+// Largest λ T_S = sqrt(g/z0) T_S accepted: the step-to-step map's entries grow as e^{λ T_S},
+// and at e^30 ≈ 1e13 the orbits and gains (differences of such terms) keep about 3 digits.
+inline constexpr double kMaxLambdaTssp = 30.0;
+
 // Physical parameters of the H-LIP. Units: z0 [m], t_ssp and t_dsp [s], g [m/s²].
 struct HlipParams {
   double z0 = 0;     // nominal COM height above the stance foot, > 0
@@ -27,7 +31,7 @@ struct HlipParams {
   double g = 9.81;   // gravity, > 0
 
   // Throws InputError naming the field ("HlipParams: z0: expected a positive number,
-  // got -1") when a value is non-finite or out of range.
+  // got -1") when a value is non-finite or out of range, or sqrt(g/z0) t_ssp > kMaxLambdaTssp.
   void validate() const;
 };
 

@@ -44,8 +44,10 @@ std::vector<double> parseSpeedRange(const std::string& text) {
   const double lo = parseNumber(parts[0], text), step = parseNumber(parts[1], text), hi = parseNumber(parts[2], text);
   if (step <= 0) throw InputError("speed range '" + text + "': STEP must be positive");
   if (hi < lo) throw InputError("speed range '" + text + "': MAX is below MIN");
-  const int count = static_cast<int>(std::floor((hi - lo) / step + 1e-3)) + 1;
-  if (count > 1000) throw InputError("speed range '" + text + "': more than 1000 speeds");
+  // The count in double first: (MAX - MIN) / STEP can exceed any int (0:1e-300:1).
+  const double span = std::floor((hi - lo) / step + 1e-3) + 1;
+  if (!(span <= 1000)) throw InputError("speed range '" + text + "': more than 1000 speeds");
+  const int count = static_cast<int>(span);
   std::vector<double> v;
   for (int i = 0; i < count; ++i) {
     double x = lo + i * step;

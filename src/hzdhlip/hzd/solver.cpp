@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 
 #include "hzdhlip/hzd/initial_guess.hpp"
 #include "hzdhlip/util/error.hpp"
@@ -36,6 +37,27 @@ const char* returnName(Ipopt::SolverReturn s) {
     case OUT_OF_MEMORY: return "Insufficient_Memory";
     case INTERNAL_ERROR: return "Internal_Error";
     default: return "Unknown_Error";
+  }
+}
+
+// The config's `ipopt:` map on `app`: numbers, integers or strings, as IPOPT registered
+// them. InputError naming the key for an option IPOPT does not have or a value it refuses.
+void setIpoptOptions(Ipopt::IpoptApplication& app, const std::map<std::string, std::string>& options) {
+  auto& opt = *app.Options();
+  for (const auto& [k, v] : options) {
+    if (!IsValid(app.RegOptions()->GetOption(k))) {
+      throw InputError("hzd config: key 'ipopt." + k + "': IPOPT has no option '" + k + "'");
+    }
+    bool ok = false;
+    char* end = nullptr;
+    const long iv = std::strtol(v.c_str(), &end, 10);
+    if (end && *end == '\0') ok = opt.SetIntegerValue(k, static_cast<Ipopt::Index>(iv), true, false);
+    if (!ok) {
+      const double dv = std::strtod(v.c_str(), &end);
+      if (end && *end == '\0') ok = opt.SetNumericValue(k, dv, true, false);
+    }
+    if (!ok) ok = opt.SetStringValue(k, v, true, false);
+    if (!ok) throw InputError("hzd config: key 'ipopt." + k + "': IPOPT does not accept the value '" + v + "'");
   }
 }
 
@@ -111,19 +133,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
     opt.SetNumericValue("slack_bound_push", 1e-6);
     opt.SetNumericValue("slack_bound_frac", 1e-6);
   }
-  for (const auto& [k, v] : c.ipopt) {
-    // Numbers, integers or strings, as IPOPT registered them.
-    bool ok = false;
-    char* end = nullptr;
-    const long iv = std::strtol(v.c_str(), &end, 10);
-    if (end && *end == '\0') ok = opt.SetIntegerValue(k, static_cast<Ipopt::Index>(iv), true, false);
-    if (!ok) {
-      const double dv = std::strtod(v.c_str(), &end);
-      if (end && *end == '\0') ok = opt.SetNumericValue(k, dv, true, false);
-    }
-    if (!ok) ok = opt.SetStringValue(k, v, true, false);
-    if (!ok) throw InputError("hzd config: key 'ipopt." + k + "': IPOPT does not accept the value '" + v + "'");
-  }
+  setIpoptOptions(*app, c.ipopt);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw InputError("hzd config: IPOPT rejected the options");
   }
@@ -212,6 +222,11 @@ Gait toGait(const GaitProblem& p, const GaitSolution& s) {
   g.solver.constraint_violation = s.constraint_violation;
   g.solver.cost = s.cost;
   return g;
+}
+
+void checkIpoptOptions(const HzdConfig& config) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  setIpoptOptions(*app, config.ipopt);
 }
 
 }  // namespace hzdhlip::hzd

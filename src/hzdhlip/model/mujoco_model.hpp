@@ -18,8 +18,10 @@ struct MjDataDeleter {
 using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
 using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
-// Loads an MJCF (or MJB) file. Throws InputError "FILE: MuJoCo: <message>" when the
-// file is missing or malformed.
+// Loads an MJCF (or MJB) file. Throws InputError "FILE: MuJoCo: <message>" (one line) when
+// the file is missing, not a regular file or malformed, and "FILE: the model has no body with
+// mass" for a model without a robot (`<mujoco/>`). Installs the MuJoCo message handlers
+// (mujoco_messages.hpp) unless a warning handler is already set.
 MjModelPtr loadMujocoModel(const std::filesystem::path& file);
 
 // Loads a model from MJCF text (tests, generated scenes). `name` is used in errors.

@@ -13,6 +13,7 @@
 #include "hzdhlip/control/ik.hpp"
 #include "hzdhlip/dynamics/algorithms.hpp"
 #include "hzdhlip/estimation/sim_estimation.hpp"
+#include "hzdhlip/model/mujoco_messages.hpp"
 #include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/sim/start.hpp"
 #include "hzdhlip/perturb/perturb.hpp"
@@ -326,6 +327,7 @@ SimResult simulate(const SimSetup& setup, const Scenario& sc, const SimOptions& 
 
     // Physics.
     for (int k = 0; k < n_sub; ++k) mj_step(m, d);
+    throwIfSimulationReset(d);  // a run MuJoCo reset (huge push) is a failed run, not a fall
     if (opt.on_tick) opt.on_tick(m, d);
     if (checkFall()) {
       res.fell = true;

@@ -86,6 +86,22 @@ void writeData(const fs::path& file, const Curve& c) {
   if (!out) throw InputError(file.string() + ": cannot write gnuplot data");
 }
 
+// A whole PNG file: the 8-byte signature 89 50 4E 47 0D 0A 1A 0A first and the IEND chunk
+// (length 0, "IEND", CRC AE 42 60 82) last, so a file cut short (full disk) is refused.
+bool isCompletePng(const fs::path& file) {
+  std::ifstream png(file, std::ios::binary | std::ios::ate);
+  if (!png) return false;
+  const std::streamoff size = png.tellg();
+  if (size < 8 + 12) return false;
+  char sig[8] = {}, end[12] = {};
+  png.seekg(0);
+  png.read(sig, 8);
+  png.seekg(size - 12);
+  png.read(end, 12);
+  return png && std::string(sig, 8) == "\x89PNG\r\n\x1a\n" &&
+         std::string(end, 12) == std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12);
+}
+
 // Writes the data and the script into a temporary directory, runs gnuplot, and renames the
 // PNG onto `file` when it succeeded.
 void render(const fs::path& file, const Figure& fig) {
@@ -148,14 +164,9 @@ void render(const fs::path& file, const Figure& fig) {
     throw InputError(file.string() + ": gnuplot failed (exit code " + std::to_string(r.exit_code) +
                      "): " + tailLines(r.err));
   }
-  // A PNG starts with the 8-byte signature 89 50 4E 47 0D 0A 1A 0A.
-  std::ifstream png(output.tempPath(), std::ios::binary);
-  char sig[8] = {};
-  png.read(sig, 8);
-  if (!png || std::string(sig, 8) != "\x89PNG\r\n\x1a\n") {
-    throw InputError(file.string() + ": gnuplot wrote no PNG: " + tailLines(r.err));
+  if (!isCompletePng(output.tempPath())) {
+    throw InputError(file.string() + ": gnuplot wrote no complete PNG (disk full?): " + tailLines(r.err));
   }
-  png.close();
   output.commit();
 }
 
@@ -560,7 +571,11 @@ std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
     throw InputError(dir.string() + ": expected an existing directory");
   }
   const std::string title = gaitTitle(gait);
-  std::vector<fs::path> written;
+  // Every figure is drawn into a staging directory inside `dir` and moved into place only
+  // when all of them succeeded: a failed call leaves `dir` as it was.
+  const TempDir staging(dir, ".plot-tmp");
+  const fs::path& sd = staging.path();
+  std::vector<fs::path> written;  // in the staging directory
 
   // Outputs: each Bézier curve over τ, with its control points at τ_i = i / n.
   if (gait.outputs.empty()) throw InputError("plotGait: the gait has no outputs");
@@ -586,7 +601,7 @@ std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
         lineCurve("", ctau, o.coeffs, std::string("with points pt 6 ps 0.8 lc rgb '") + kRed + "'"));
     panels.push_back(p);
   }
-  const fs::path outputs = dir / "outputs.png";
+  const fs::path outputs = sd / "outputs.png";
   render(outputs, smallMultiples(title + ": outputs (Bézier curves; circles: coefficients)", panels));
   written.push_back(outputs);
 
@@ -620,24 +635,32 @@ std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
       names.push_back(c < static_cast<int>(gait.coordinates.size()) ? gait.coordinates[c]
                                                                       : "q" + std::to_string(c));
     }
-    const fs::path joints = dir / "joints.png";
+    const fs::path joints = sd / "joints.png";
     render(joints, smallMultiples(title + ": joint angles", nodePanels(gait.q, first, names, "angle [rad]")));
     written.push_back(joints);
   }
   if (gait.torque.rows() > 0) {
     checkSameSize("plotGait time", nodes, "torque rows", static_cast<std::size_t>(gait.torque.rows()));
-    const fs::path torques = dir / "torques.png";
+    const fs::path torques = sd / "torques.png";
     render(torques, smallMultiples(title + ": joint torques",
                                    nodePanels(gait.torque, 0, gait.actuators, "torque [N m]")));
     written.push_back(torques);
   }
   if (gait.com.rows() > 0 && gait.com_vel.rows() > 0) {
     const NominalOrbit o = nominalOrbit(gait);
-    const fs::path com = dir / "com.png";
+    const fs::path com = sd / "com.png";
     plotPhasePortrait(com, title + ": nominal COM orbit", PhasePlane{{}, o.x}, PhasePlane{{}, o.y});
     written.push_back(com);
   }
-  return written;
+  std::vector<fs::path> placed;
+  for (const fs::path& f : written) {
+    const fs::path dest = dir / f.filename();
+    std::error_code ec;
+    fs::rename(f, dest, ec);
+    if (ec) throw InputError(dest.string() + ": cannot move the figure into place: " + ec.message());
+    placed.push_back(dest);
+  }
+  return placed;
 }
 
 }  // namespace hzdhlip::viz

@@ -138,8 +138,9 @@ void plotPushRecovery(const std::filesystem::path& file, const std::string& titl
 //   torques.png  the joint torques over the step (node trajectory torque), if it has them;
 //   com.png      the nominal COM phase portrait (x and y), if it has com and com_vel.
 // Joint coordinates are the last nu coordinates (after the floating base), named by
-// Gait::coordinates. Returns the files written, in that order. Each file is written
-// atomically; an error stops at the file that failed.
+// Gait::coordinates. Returns the files written, in that order. All or none: the figures are
+// drawn into a staging directory inside `dir` and moved into place only when every one of
+// them is a complete PNG, so on any error `dir` holds what it held before.
 std::vector<std::filesystem::path> plotGait(const std::filesystem::path& dir, const Gait& gait);
 
 }  // namespace hzdhlip::viz

@@ -233,6 +233,14 @@ TempDir::TempDir(const std::string& prefix) {
   path_ = tmpl;
 }
 
+TempDir::TempDir(const fs::path& parent, const std::string& prefix) {
+  std::string tmpl = (parent / (prefix + "-XXXXXX")).string();
+  if (!::mkdtemp(tmpl.data())) {
+    throw InputError("cannot create a temporary directory '" + tmpl + "': " + std::strerror(errno));
+  }
+  path_ = tmpl;
+}
+
 TempDir::~TempDir() {
   std::error_code ec;
   fs::remove_all(path_, ec);

@@ -60,6 +60,8 @@ class PipeProcess {
 class TempDir {
  public:
   explicit TempDir(const std::string& prefix = "hzdhlip-viz");
+  // The same inside `parent` (same filesystem, so its files can be renamed into `parent`).
+  TempDir(const std::filesystem::path& parent, const std::string& prefix);
   ~TempDir();
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
