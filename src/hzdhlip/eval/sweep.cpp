@@ -1,10 +1,12 @@
 #include "hzdhlip/eval/sweep.hpp"
 
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -269,6 +271,7 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
   size_t next = 0, done = 0;
   if (progress) progressBar(0, specs.size());
   std::fflush(stdout);
+  const pid_t parent = getpid();
   while (done < specs.size()) {
     while (next < specs.size() && static_cast<int>(active.size()) < jobs) {
       int fds[2];
@@ -276,6 +279,10 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs, int jobs,
       const pid_t pid = fork();
       if (pid < 0) throw SolveError(std::string("eval: fork: ") + std::strerror(errno));
       if (pid == 0) {
+        // A worker dies with the parent (a killed eval leaves no runs behind); the check
+        // after prctl catches a parent that died before it took effect.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(1);
         close(fds[0]);
         RunOutcome o;
         try {
