@@ -177,8 +177,21 @@ std::string label(const YAML::Node& v) {
 }
 }  // namespace
 
+std::size_t runCount(const Sweep& sweep) {
+  // The product in double, which cannot wrap (64 axes of 2 values are 2^64, not 0).
+  double runs = std::max(1, sweep.repeats);
+  for (const auto& a : sweep.axes) runs *= static_cast<double>(a.values.size());
+  if (!(runs <= static_cast<double>(kMaxRuns))) {
+    throw InputError(fmt::format("{}: {:.4g} runs ({} axes x {} repeats): expected at most {} (each run is a "
+                                 "closed-loop simulation of seconds; split the sweep)",
+                                 sweep.name, runs, sweep.axes.size(), sweep.repeats, kMaxRuns));
+  }
+  return static_cast<std::size_t>(runs);
+}
+
 std::vector<RunSpec> expand(const Sweep& sweep) {
   std::vector<RunSpec> specs;
+  specs.reserve(runCount(sweep));
   size_t cells = 1;
   for (const auto& a : sweep.axes) cells *= a.values.size();
   for (size_t c = 0; c < cells; ++c) {

@@ -85,7 +85,14 @@ Sweep parseSweep(const std::string& yaml, const std::string& name, const std::fi
 // naming the path when it does not exist.
 void setPath(YAML::Node root, const std::string& path, const YAML::Node& value, const std::string& where);
 
-// All runs of the sweep, cell-major.
+// The most runs a sweep may have: each is a closed-loop simulation of seconds of CPU, so
+// 100000 runs are days on a workstation, and their scenario texts ~0.2 GB of memory.
+inline constexpr std::size_t kMaxRuns = 100000;
+
+// The number of runs (cells x repeats); InputError naming the sweep when it exceeds kMaxRuns.
+std::size_t runCount(const Sweep& sweep);
+
+// All runs of the sweep, cell-major (checked by runCount first).
 std::vector<RunSpec> expand(const Sweep& sweep);
 
 // Runs `run` on every spec in up to `jobs` worker processes (fork), with a progress bar on
