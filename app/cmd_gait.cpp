@@ -42,7 +42,7 @@ RunFn setupGait(CLI::App& sub) {
     }
     requireOutputFile("--out", o->out);
     const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
-    hzd::checkIpoptOptions(config);
+    hzd::checkIpoptOptions(config, o->config);
     const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);
     const hzd::GaitProblem problem(biped, config, o->vx);
     Gait init;

@@ -54,7 +54,7 @@ RunFn setupLibrary(CLI::App& sub) {
     requireOutputFile("--out", o->out);
     const auto speeds = hzd::parseSpeedRange(o->vx);
     const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
-    hzd::checkIpoptOptions(config);
+    hzd::checkIpoptOptions(config, o->config);
     const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);
     const auto ext = std::filesystem::path(o->out).extension().string();
     if (ext != ".yaml" && ext != ".yml" && ext != ".json") {

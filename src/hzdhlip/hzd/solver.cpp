@@ -42,11 +42,12 @@ const char* returnName(Ipopt::SolverReturn s) {
 
 // The config's `ipopt:` map on `app`: numbers, integers or strings, as IPOPT registered
 // them. InputError naming the key for an option IPOPT does not have or a value it refuses.
-void setIpoptOptions(Ipopt::IpoptApplication& app, const std::map<std::string, std::string>& options) {
+void setIpoptOptions(Ipopt::IpoptApplication& app, const std::map<std::string, std::string>& options,
+                     const std::string& where) {
   auto& opt = *app.Options();
   for (const auto& [k, v] : options) {
     if (!IsValid(app.RegOptions()->GetOption(k))) {
-      throw InputError("hzd config: key 'ipopt." + k + "': IPOPT has no option '" + k + "'");
+      throw InputError(where + ": key 'ipopt." + k + "': IPOPT has no option '" + k + "'");
     }
     bool ok = false;
     char* end = nullptr;
@@ -57,7 +58,7 @@ void setIpoptOptions(Ipopt::IpoptApplication& app, const std::map<std::string, s
       if (end && *end == '\0') ok = opt.SetNumericValue(k, dv, true, false);
     }
     if (!ok) ok = opt.SetStringValue(k, v, true, false);
-    if (!ok) throw InputError("hzd config: key 'ipopt." + k + "': IPOPT does not accept the value '" + v + "'");
+    if (!ok) throw InputError(where + ": key 'ipopt." + k + "': IPOPT does not accept the value '" + v + "'");
   }
 }
 
@@ -133,7 +134,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
     opt.SetNumericValue("slack_bound_push", 1e-6);
     opt.SetNumericValue("slack_bound_frac", 1e-6);
   }
-  setIpoptOptions(*app, c.ipopt);
+  setIpoptOptions(*app, c.ipopt, "hzd config");
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw InputError("hzd config: IPOPT rejected the options");
   }
@@ -224,9 +225,9 @@ Gait toGait(const GaitProblem& p, const GaitSolution& s) {
   return g;
 }
 
-void checkIpoptOptions(const HzdConfig& config) {
+void checkIpoptOptions(const HzdConfig& config, const std::string& where) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-  setIpoptOptions(*app, config.ipopt);
+  setIpoptOptions(*app, config.ipopt, where);
 }
 
 }  // namespace hzdhlip::hzd

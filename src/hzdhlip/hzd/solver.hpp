@@ -39,9 +39,9 @@ struct GaitSolution {
 GaitSolution solveGait(const GaitProblem& problem, const SolveOptions& options = {});
 
 // Checks the config's `ipopt:` options against IPOPT's registered ones without solving:
-// InputError "key 'ipopt.NAME': IPOPT has no option 'NAME'" or "... does not accept the
-// value" (solveGait makes the same check; this lets a command fail before its long work).
-void checkIpoptOptions(const HzdConfig& config);
+// InputError "WHERE: key 'ipopt.NAME': IPOPT has no option 'NAME'" or "... does not accept
+// the value" (solveGait makes the same check; this lets a command fail before its long work).
+void checkIpoptOptions(const HzdConfig& config, const std::string& where);
 
 // The gait file content of a solution (node trajectories, Bézier outputs, COM relative to
 // the stance foot, pre-impact state, solver summary).

@@ -54,10 +54,10 @@ std::string simulationResetReason(const mjData* d) {
   for (const auto& c : checks) {
     const mjWarningStat& w = d->warning[c.index];
     if (w.number > 0) {
-      std::string why = std::string("NaN, Inf or huge ") + c.what + " at DOF " + std::to_string(w.lastinfo);
+      // MuJoCo's own text names the time of the reset; it is lost from mjData.
       const std::string text = lastMujocoWarning();
-      if (!text.empty()) why += " (MuJoCo: " + text + ")";
-      return why;
+      if (!text.empty()) return text;
+      return std::string("NaN, Inf or huge ") + c.what + " at DOF " + std::to_string(w.lastinfo);
     }
   }
   return "";

@@ -566,16 +566,43 @@ void plotPushRecovery(const fs::path& file, const std::string& title, const std:
   render(file, f);
 }
 
+namespace {
+std::vector<fs::path> drawGaitFigures(const fs::path& sd, const Gait& gait);
+}  // namespace
+
 std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
   if (!fs::is_directory(dir)) {
     throw InputError(dir.string() + ": expected an existing directory");
   }
-  const std::string title = gaitTitle(gait);
   // Every figure is drawn into a staging directory inside `dir` and moved into place only
   // when all of them succeeded: a failed call leaves `dir` as it was.
   const TempDir staging(dir, ".plot-tmp");
-  const fs::path& sd = staging.path();
   std::vector<fs::path> written;  // in the staging directory
+  try {
+    written = drawGaitFigures(staging.path(), gait);
+  } catch (const InputError& e) {
+    // Errors name the figure's place in `dir`, not the staging directory.
+    std::string m = e.what();
+    const std::string from = staging.path().string(), to = dir.string();
+    for (size_t at; (at = m.find(from)) != std::string::npos;) m.replace(at, from.size(), to);
+    throw InputError(m);
+  }
+  std::vector<fs::path> placed;
+  for (const fs::path& f : written) {
+    const fs::path dest = dir / f.filename();
+    std::error_code ec;
+    fs::rename(f, dest, ec);
+    if (ec) throw InputError(dest.string() + ": cannot move the figure into place: " + ec.message());
+    placed.push_back(dest);
+  }
+  return placed;
+}
+
+namespace {
+// The figures of plotGait, drawn into the directory `sd`; returns the files in order.
+std::vector<fs::path> drawGaitFigures(const fs::path& sd, const Gait& gait) {
+  const std::string title = gaitTitle(gait);
+  std::vector<fs::path> written;
 
   // Outputs: each Bézier curve over τ, with its control points at τ_i = i / n.
   if (gait.outputs.empty()) throw InputError("plotGait: the gait has no outputs");
@@ -652,15 +679,8 @@ std::vector<fs::path> plotGait(const fs::path& dir, const Gait& gait) {
     plotPhasePortrait(com, title + ": nominal COM orbit", PhasePlane{{}, o.x}, PhasePlane{{}, o.y});
     written.push_back(com);
   }
-  std::vector<fs::path> placed;
-  for (const fs::path& f : written) {
-    const fs::path dest = dir / f.filename();
-    std::error_code ec;
-    fs::rename(f, dest, ec);
-    if (ec) throw InputError(dest.string() + ": cannot move the figure into place: " + ec.message());
-    placed.push_back(dest);
-  }
-  return placed;
+  return written;
 }
+}  // namespace
 
 }  // namespace hzdhlip::viz
