@@ -1,0 +1,50 @@
+# libFuzzer targets for every file reader and the command line's number parsing: a separate
+# build with clang (the main build uses g++), ASan + UBSan on the library and the targets.
+#
+#   CC=clang-14 CXX=clang++-14 cmake -S fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo
+#   cmake --build build-fuzz -j2
+#   scripts/test_fuzz.sh            # builds, seeds the corpora, runs each target for a bounded time
+#
+# The targets call the readers' public load functions only, so they survive changes inside
+# the readers. docs/errors.md says how to run them for longer.
+cmake_minimum_required(VERSION 3.22)
+project(hzdhlip_fuzz LANGUAGES CXX)
+
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "fuzz/ needs clang (libFuzzer): CXX=clang++-14 cmake -S fuzz -B build-fuzz")
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(HZDHLIP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+# The library, compiled here with coverage instrumentation for libFuzzer.
+file(GLOB_RECURSE HZDHLIP_SOURCES CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/src/hzdhlip/*.cpp)
+add_library(hzdhlip_fuzz_lib STATIC ${HZDHLIP_SOURCES})
+target_include_directories(hzdhlip_fuzz_lib PUBLIC ${HZDHLIP_ROOT}/src ${MUJOCO_INCLUDE_DIR})
+target_compile_definitions(hzdhlip_fuzz_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_ROOT}/data")
+target_compile_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
+target_link_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE})
+target_link_libraries(hzdhlip_fuzz_lib PUBLIC ${MUJOCO_LIBRARY} Eigen3::Eigen yaml-cpp
+                      nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT glfw CLI11::CLI11)
+
+# One executable per fuzz_*.cpp.
+file(GLOB FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${FUZZ_TARGETS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hzdhlip_fuzz_lib)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
