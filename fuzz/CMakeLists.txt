@@ -24,21 +24,22 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
-find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The library, compiled here with coverage instrumentation for libFuzzer.
+# (viz/ reads no file and needs OpenGL: left out.)
 file(GLOB_RECURSE HZDHLIP_SOURCES CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/src/hzdhlip/*.cpp)
+list(FILTER HZDHLIP_SOURCES EXCLUDE REGEX "/viz/")
 add_library(hzdhlip_fuzz_lib STATIC ${HZDHLIP_SOURCES})
 target_include_directories(hzdhlip_fuzz_lib PUBLIC ${HZDHLIP_ROOT}/src ${MUJOCO_INCLUDE_DIR})
 target_compile_definitions(hzdhlip_fuzz_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_ROOT}/data")
 target_compile_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE})
 target_link_libraries(hzdhlip_fuzz_lib PUBLIC ${MUJOCO_LIBRARY} Eigen3::Eigen yaml-cpp
-                      nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT glfw CLI11::CLI11)
+                      nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT CLI11::CLI11)
 
 # One executable per fuzz_*.cpp.
 file(GLOB FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)

@@ -77,6 +77,7 @@ const std::string kGnuplotDiskFull =
     "#!/bin/sh\ngnuplot \"$@\" || exit $?\nfor f in \"$(dirname \"$0\")\"/out/.plot-tmp-*/.*.tmp*; do truncate -s 100 \"$f\"; done\n";
 const std::string kGnuplotFails = "#!/bin/sh\nexit 3\n";
 
+
 const std::string kBoxModel =
     "<mujoco><worldbody><body><freejoint/><geom type='box' size='0.1 0.1 0.1' mass='1'/></body></worldbody></mujoco>\n";
 
@@ -100,6 +101,8 @@ const std::vector<Probe> kProbes = {
     {"GaitOutIsDirectory", {{"adir/", ""}}, "gait --vx 0 --out {dir}/adir", 2, "--out {dir}/adir: is a directory"},
     {"LibraryOutInMissingDirectory", {}, "library --vx 0 --out {dir}/nodir/lib.yaml", 2,
      "--out {dir}/nodir/lib.yaml: directory '{dir}/nodir' does not exist", {"nodir"}},
+    {"GaitModelWithoutTheRobotsSites", {{"box.xml", kBoxModel}}, "gait --vx 0 --model box.xml --out g.yaml", 2,
+     "box.xml: model: no site named 'left_foot' (named by the robot file", {"g.yaml"}},
     {"GaitUnknownIpoptOption", {{"hzd.yaml", "ipopt: {frobnicate_tol: 1}\n"}},
      "gait --vx 0 --config hzd.yaml --out g.yaml", 2, "hzd.yaml: key 'ipopt.frobnicate_tol': IPOPT has no option 'frobnicate_tol'",
      {"g.yaml"}},

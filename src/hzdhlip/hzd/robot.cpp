@@ -48,10 +48,15 @@ Biped loadBiped(const std::filesystem::path& robot_file, const std::filesystem::
   std::set<int> base;
   for (int k = 0; k < 6; ++k) base.insert(b.base + k);
 
-  b.stance_foot = model.site(b.config.foot(Side::Left).site);
-  b.swing_foot = model.site(b.config.foot(Side::Right).site);
-  b.mirror = mirrorMatrix(model, b.config);
-  b.standing = standingPosture(model, b.config);
+  // The robot file's names looked up in the model: errors name both files.
+  try {
+    b.stance_foot = model.site(b.config.foot(Side::Left).site);
+    b.swing_foot = model.site(b.config.foot(Side::Right).site);
+    b.mirror = mirrorMatrix(model, b.config);
+    b.standing = standingPosture(model, b.config);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what() + " (named by the robot file " + robot_file.string() + ")");
+  }
 
   // Joint limits from MuJoCo.
   const double inf = std::numeric_limits<double>::infinity();
