@@ -143,7 +143,8 @@ HzdConfig loadHzdConfig(const std::filesystem::path& file) {
   };
 
   for (const auto& kv : root) {
-    const auto key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) throw InputError(f + ": expected option names as keys, got a complex (non-scalar) key");
+    const auto key = kv.first.Scalar();
     const auto it = readers.find(key);
     if (it == readers.end()) throw InputError(f + ": unknown key '" + key + "'");
     try {
