@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "setup_options.hpp"
 #include "hzdhlip/eval/run_record.hpp"
 #include "hzdhlip/eval/shards.hpp"
@@ -24,6 +25,7 @@
 #include "hzdhlip/eval/sweep.hpp"
 #include "hzdhlip/eval/sweep_table.hpp"
 #include "hzdhlip/sim/scenario.hpp"
+#include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
@@ -172,6 +174,8 @@ int writeSlurm(const EvalOpts& o, const SweepRuns& runs) {
 
 int runEval(const EvalOpts& o) {
   if (o.sweep.empty()) throw InputError("eval: expected a sweep file (or 'eval merge SWEEP PART.jsonl...')");
+  requireInputFile("", o.sweep);
+  requireOutputFile("--out", o.table.out);
   const SweepRuns runs = loadRuns(o.sweep);
   if (!o.slurm.empty()) return writeSlurm(o, runs);
   if (o.submit || o.array_size > 0 || !o.partition.empty()) {
@@ -215,6 +219,10 @@ int runEval(const EvalOpts& o) {
   for (const size_t i : todo) todo_specs.push_back(runs.specs[i]);
   if (!todo_specs.empty()) {
     const sim::SimSetup setup = loadSetup(o.setup);
+    // Every scenario's pushes are found in the model before any run.
+    for (const auto& s : todo_specs) {
+      sim::ScenarioPushes(setup.mj.get(), sim::parseScenario(s.scenario_yaml, s.scenario_name), 1);
+    }
     eval::RunAllOptions ro;
     ro.jobs = o.jobs;
     ro.timeout = o.run_timeout;

@@ -10,9 +10,11 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "input_paths.hpp"
 #include "hzdhlip/hzd/config.hpp"
 #include "hzdhlip/hzd/library.hpp"
 #include "hzdhlip/hzd/robot.hpp"
+#include "hzdhlip/hzd/solver.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "library_parts.hpp"
@@ -44,11 +46,18 @@ RunFn setupLibrary(CLI::App& sub) {
   return [o, merge]() {
     if (merge.parsed()) return merge.run();
     if (o->vx.empty() || o->out.empty()) throw InputError("library: --vx and --out are required");
+    // Every path and option is checked before the (long) solves.
+    for (const auto& [opt, file] : {std::pair{"--config", o->config}, std::pair{"--robot", o->robot},
+                                    std::pair{"--model", o->model}, std::pair{"--init", o->init}}) {
+      requireInputFile(opt, file);
+    }
+    requireOutputFile("--out", o->out);
     if (!o->slurm.dir.empty()) {
       return writeLibrarySlurm(o->slurm, LibraryArgs{o->vx, o->robot, o->model, o->config, o->init, o->out}, o->json);
     }
     const auto speeds = hzd::parseSpeedRange(o->vx);
     const hzd::HzdConfig config = hzd::loadHzdConfig(o->config);
+    hzd::checkIpoptOptions(config, o->config);
     const hzd::Biped biped = hzd::loadBiped(o->robot, o->model);
     const auto ext = std::filesystem::path(o->out).extension().string();
     if (ext != ".yaml" && ext != ".yml" && ext != ".json") {

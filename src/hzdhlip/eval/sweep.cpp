@@ -1,10 +1,12 @@
 #include "hzdhlip/eval/sweep.hpp"
 
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <chrono>
@@ -207,8 +209,21 @@ std::string label(const YAML::Node& v) {
 }
 }  // namespace
 
+std::size_t runCount(const Sweep& sweep) {
+  // The product in double, which cannot wrap (64 axes of 2 values are 2^64, not 0).
+  double runs = std::max(1, sweep.repeats);
+  for (const auto& a : sweep.axes) runs *= static_cast<double>(a.values.size());
+  if (!(runs <= static_cast<double>(kMaxRuns))) {
+    throw InputError(fmt::format("{}: {:.4g} runs ({} axes x {} repeats): expected at most {} (each run is a "
+                                 "closed-loop simulation of seconds; split the sweep)",
+                                 sweep.name, runs, sweep.axes.size(), sweep.repeats, kMaxRuns));
+  }
+  return static_cast<std::size_t>(runs);
+}
+
 std::vector<RunSpec> expand(const Sweep& sweep) {
   std::vector<RunSpec> specs;
+  specs.reserve(runCount(sweep));
   size_t cells = 1;
   for (const auto& a : sweep.axes) cells *= a.values.size();
   for (size_t c = 0; c < cells; ++c) {
@@ -273,6 +288,7 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs,
   if (options.progress) bar.draw(0, specs.size(), "runs");
   std::fflush(stdout);
   std::fflush(stderr);
+  const pid_t parent = getpid();
   while (done < specs.size()) {
     while (next < specs.size() && static_cast<int>(active.size()) < jobs) {
       int fds[2];
@@ -280,6 +296,10 @@ std::vector<RunOutcome> runAll(const std::vector<RunSpec>& specs,
       const pid_t pid = fork();
       if (pid < 0) throw SolveError(std::string("eval: fork: ") + std::strerror(errno));
       if (pid == 0) {
+        // A worker dies with the parent (a killed eval leaves no runs behind); the check
+        // after prctl catches a parent that died before it took effect.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(1);
         close(fds[0]);
         RunOutcome o;
         try {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "hzdhlip/estimation/sim_estimation.hpp"
+#include "hzdhlip/model/mujoco_messages.hpp"
 #include "hzdhlip/sim/start.hpp"
 #include "hzdhlip/util/error.hpp"
 
@@ -122,6 +123,7 @@ void ClosedLoop::control(mjData* d, const control::Command& command) {
 bool ClosedLoop::physics(mjData* d, int steps) {
   const int n = steps < 0 ? n_sub_ : steps;
   for (int k = 0; k < n; ++k) mj_step(world_.get(), d);
+  throwIfSimulationReset(d);  // a run MuJoCo reset (huge push) is a failed run, not a fall
   return checkFall(d);
 }
 
