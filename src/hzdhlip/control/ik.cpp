@@ -33,7 +33,9 @@ TaskIk::TaskIk(const dyn::Model& model, const RobotConfig& robot, std::vector<in
   Jr_.setZero(3, n_);
   Jc_.setZero(3, n_);
   H_.setZero(n_, n_);
-  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(n_);
+  // The factorisation's storage, sized once (a factorisation of the identity: an LDLT built
+  // by its size constructor and copied would copy its unset `info`, which UBSan reports).
+  ldlt_.compute(Eigen::MatrixXd::Identity(n_, n_));
   // Row weights: stance foot, swing foot, COM x y z, torso, joints.
   w_.setZero(m_);
   w_.segment<3>(0).setConstant(weights_.stance_foot);

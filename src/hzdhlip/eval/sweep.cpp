@@ -82,10 +82,6 @@ namespace {
 using yaml::Range;
 using yaml::Where;
 
-// The runs a sweep may expand to: each is a simulation of several seconds, so more than
-// this would take days on the 2 cores the suite runs on.
-constexpr double kMaxRuns = 100000;
-
 // `scenario:` a file relative to the sweep file (in Sweep::base_name until resolved) or an
 // inline mapping.
 void readScenarioKey(Sweep& s, const YAML::Node& n, const Where& at) {
@@ -182,9 +178,9 @@ Sweep parseSweep(const std::string& yaml, const std::string& name, const std::fi
     setPath(YAML::Clone(s.base), s.axes[i].key, s.axes[i].values[0], name + ": axes[" + std::to_string(i) + "]");
     runs *= static_cast<double>(s.axes[i].values.size());
   }
-  if (runs > kMaxRuns) {
+  if (runs > static_cast<double>(kMaxRuns)) {
     throw InputError(name + ": key 'axes': " + yaml::formatNumber(runs) + " runs (cells times repeats); expected at most " +
-                     yaml::formatNumber(kMaxRuns) + " (each run simulates seconds: more would take days)");
+                     yaml::formatNumber(static_cast<double>(kMaxRuns)) + " (each run simulates seconds: more would take days)");
   }
   if (const YAML::Node g = root["group_by"]) {
     for (const auto& gn : g) {
