@@ -5,7 +5,7 @@
 // Every row also checks what holds for all bad input: exactly one "hzdhlip: ..." line on
 // stderr, nothing on stdout when the command fails, no MUJOCO_LOG.TXT in the working
 // directory (each command runs in its own directory). Rows whose fix lives in the file
-// readers are in kReaderProbes (DISABLED_ until the reader rewrite lands).
+// readers are in kReaderProbes; kOpenProbes holds the probes not fixed yet (DISABLED_).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -169,6 +169,11 @@ const std::vector<Probe> kReaderProbes = {
      2, "imu_latency"},
     {"FallHeight1e308", {{"s.yaml", "duration: 1\nfall_height: 1e308\n"}}, "sim s.yaml", 2, "fall_height"},
     {"Seed1e300", {{"s.yaml", "duration: 1\nseed: 1e300\n"}}, "sim s.yaml", 2, "seed"},
+};
+
+// Not fixed yet: with a model of another robot, `sim` blames the scenario's control_rate
+// (the model's timestep) instead of naming the model file.
+const std::vector<Probe> kOpenProbes = {
     {"SimBoxModelNamed", {{"box.xml", kBoxModel}}, "sim {data}/scenarios/walk_in_place.yaml --model box.xml", 2,
      "box.xml"},
 };
@@ -223,8 +228,13 @@ INSTANTIATE_TEST_SUITE_P(Probes, CliHostile, ::testing::ValuesIn(kProbes),
                          [](const auto& info) { return info.param.name; });
 
 class CliHostileReader : public ::testing::TestWithParam<Probe> {};
-TEST_P(CliHostileReader, DISABLED_RefusedWithOneLineAndNoOutput) { runProbe(GetParam()); }
+TEST_P(CliHostileReader, RefusedWithOneLineAndNoOutput) { runProbe(GetParam()); }
 INSTANTIATE_TEST_SUITE_P(ReaderProbes, CliHostileReader, ::testing::ValuesIn(kReaderProbes),
+                         [](const auto& info) { return info.param.name; });
+
+class CliHostileOpen : public ::testing::TestWithParam<Probe> {};
+TEST_P(CliHostileOpen, DISABLED_RefusedWithOneLineAndNoOutput) { runProbe(GetParam()); }
+INSTANTIATE_TEST_SUITE_P(OpenProbes, CliHostileOpen, ::testing::ValuesIn(kOpenProbes),
                          [](const auto& info) { return info.param.name; });
 
 // The processes whose command line mentions `needle`.
