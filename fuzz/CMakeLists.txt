@@ -35,7 +35,11 @@ file(GLOB_RECURSE HZDHLIP_SOURCES CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/src/hzdhlip/
 list(FILTER HZDHLIP_SOURCES EXCLUDE REGEX "/viz/")
 add_library(hzdhlip_fuzz_lib STATIC ${HZDHLIP_SOURCES})
 target_include_directories(hzdhlip_fuzz_lib PUBLIC ${HZDHLIP_ROOT}/src ${MUJOCO_INCLUDE_DIR})
-target_compile_definitions(hzdhlip_fuzz_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_ROOT}/data")
+# The bundled data, found as the library finds it: relative to the (static) executable's
+# folder, here build-fuzz/ -> the source tree's data/.
+file(RELATIVE_PATH HZDHLIP_FUZZ_DATA_RELATIVE ${CMAKE_CURRENT_BINARY_DIR} ${HZDHLIP_ROOT}/data)
+target_compile_definitions(hzdhlip_fuzz_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_ROOT}/data"
+                           HZDHLIP_DATA_RELATIVE="${HZDHLIP_FUZZ_DATA_RELATIVE}")
 target_compile_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE})
 target_link_libraries(hzdhlip_fuzz_lib PUBLIC ${MUJOCO_LIBRARY} Eigen3::Eigen yaml-cpp
