@@ -53,3 +53,17 @@ foreach(src ${FUZZ_TARGETS})
   target_link_libraries(${name} PRIVATE hzdhlip_fuzz_lib)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The fast part of the unit tests on the same sanitized library (scripts/test_sanitize.sh),
+# so the readers, dynamics, controller, estimator, H-LIP, gait and NLP code run under ASan +
+# UBSan without a second sanitized build. Left out: the CLI and viz tests (they run the tool
+# and the renderer; the tool's readers are fuzzed above), the Slurm cluster test, and the
+# long closed-loop walks and IPOPT solves.
+find_package(GTest REQUIRED)
+file(GLOB_RECURSE SANITIZED_TESTS CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/tests/*.cpp)
+list(FILTER SANITIZED_TESTS EXCLUDE REGEX
+     "/tests/(app|viz|slurm|install)/|/test_closed_loop\\.cpp$|/test_command_tracking\\.cpp$|/test_robustness\\.cpp$|/test_hzd_solve\\.cpp$")
+add_executable(hzdhlip_tests_sanitized ${SANITIZED_TESTS})
+target_include_directories(hzdhlip_tests_sanitized PRIVATE ${HZDHLIP_ROOT}/tests)
+target_compile_definitions(hzdhlip_tests_sanitized PRIVATE HZDHLIP_TEST_FIXTURES="${HZDHLIP_ROOT}/tests/fixtures")
+target_link_libraries(hzdhlip_tests_sanitized PRIVATE hzdhlip_fuzz_lib GTest::gtest GTest::gtest_main)

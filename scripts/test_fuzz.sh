@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bounded fuzz runs of every file reader and the number parsing (fuzz/): builds the libFuzzer
-# targets with clang-14 (ASan + UBSan) in build-fuzz/, seeds each corpus with the bundled
+# targets with clang-14 (ASan + UBSan) in build-fuzz/ (scripts/sanitized_build.sh), seeds each corpus with the bundled
 # files and the regression inputs in fuzz/regressions/TARGET/, replays the regressions, then
 # fuzzes each target for FUZZ_SECONDS (default 25 s). A crash, a leak, a hang (> 10 s on one
 # input), an uncaught exception or an out-of-memory fails the run; the input is saved as
@@ -12,21 +12,9 @@ seconds=${1:-${FUZZ_SECONDS:-25}}
 shift || true
 build_dir=build-fuzz
 
-# clang and libFuzzer's runtime (Debian packages).
-packages=(clang-14 libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
-fi
-
-CC=clang-14 CXX=clang++-14 cmake -S fuzz -B "$build_dir" -DCMAKE_BUILD_TYPE=None \
-  -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" >&2
-cmake --build "$build_dir" -j"$(nproc)" >&2
+# The fuzz targets, in the clang ASan + UBSan tree (the library is built once there).
+fuzz_targets=($(cd fuzz && ls fuzz_*.cpp | sed 's/\.cpp$//'))
+scripts/sanitized_build.sh "${fuzz_targets[@]}"
 
 # Seed corpora: the bundled files each reader reads, plus small gaits cut from a library.
 corpus=$build_dir/corpus

@@ -18,6 +18,8 @@
 
 #include "hzdhlip/gait/gait.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
+#include "support/files.hpp"
 
 namespace hzdhlip {
 namespace {
@@ -81,7 +83,8 @@ Gait makeGait(double vx, unsigned seed = 1) {
 }
 
 bool sameBits(const double* a, const double* b, Eigen::Index n) {
-  return std::memcmp(a, b, static_cast<std::size_t>(n) * sizeof(double)) == 0;
+  // (An empty matrix's data() is null, which memcmp must not get even for n = 0: UBSan.)
+  return n == 0 || std::memcmp(a, b, static_cast<std::size_t>(n) * sizeof(double)) == 0;
 }
 bool sameBits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && sameBits(a.data(), b.data(), a.size());
@@ -122,17 +125,8 @@ void expectSameGait(const Gait& a, const Gait& b) {
   EXPECT_TRUE(sameBits(a.solver.cost, b.solver.cost));
 }
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeAll(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+using testing::readAll;
+using testing::writeAll;
 
 class GaitTest : public ::testing::Test {
  protected:
@@ -274,12 +268,7 @@ TEST(GaitOutputs, FindAndOutput) {
   EXPECT_EQ(g.findOutput("swing_y")->coeffs.size(), 8u);
   EXPECT_EQ(g.findOutput("arm"), nullptr);
   EXPECT_EQ(&g.output("com_z"), &g.outputs[0]);
-  try {
-    (void)g.output("arm_left");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'arm_left'"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { (void)g.output("arm_left"); }, "'arm_left'");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -399,15 +388,10 @@ TEST_F(GaitTest, EveryValidationErrorNamesTheFileAndTheKey) {
   ASSERT_NO_THROW(loadGait(dir_ / "gait.yaml"));
   for (const BadCase& bc : badYamlCases()) {
     writeAll(dir_ / "gait.yaml", bc.text);
-    try {
-      (void)loadGait(dir_ / "gait.yaml");
-      ADD_FAILURE() << bc.what << ": no error for\n" << bc.text;
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      EXPECT_EQ(msg.rfind((dir_ / "gait.yaml").string() + ": ", 0), 0u) << bc.what << ": " << msg;
-      EXPECT_NE(msg.find(bc.message), std::string::npos)
-          << bc.what << ":\n  got      " << msg << "\n  expected " << bc.message;
-    }
+    const std::string msg = testing::inputErrorOf([&] { (void)loadGait(dir_ / "gait.yaml"); }, bc.what + "\n" + bc.text);
+    EXPECT_EQ(msg.rfind((dir_ / "gait.yaml").string() + ": ", 0), 0u) << bc.what << ": " << msg;
+    EXPECT_NE(msg.find(bc.message), std::string::npos)
+        << bc.what << ":\n  got      " << msg << "\n  expected " << bc.message;
   }
 }
 
@@ -433,27 +417,14 @@ TEST_F(GaitTest, JsonValidationErrors) {
   ASSERT_NO_THROW(loadGait(dir_ / "gait.json"));
   for (const BadCase& bc : cases) {
     writeAll(dir_ / "gait.json", bc.text);
-    try {
-      (void)loadGait(dir_ / "gait.json");
-      ADD_FAILURE() << bc.what << ": no error";
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find("gait.json: "), std::string::npos) << bc.what << ": " << msg;
-      EXPECT_NE(msg.find(bc.message), std::string::npos) << bc.what << ": " << msg;
-    }
+    testing::expectInputErrorNaming([&] { (void)loadGait(dir_ / "gait.json"); }, {"gait.json: ", bc.message}, bc.what);
   }
 }
 
 TEST_F(GaitTest, MissingFileAndUnknownExtension) {
   EXPECT_THROW(loadGait(dir_ / "nope.yaml"), InputError);
   writeAll(dir_ / "gait.txt", kMinimalYaml);
-  try {
-    (void)loadGait(dir_ / "gait.txt");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gait.txt"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(".yaml"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { (void)loadGait(dir_ / "gait.txt"); }, {"gait.txt", ".yaml"});
   EXPECT_THROW(saveGait(makeGait(0.1), dir_ / "gait.txt"), InputError);
 }
 
@@ -475,12 +446,7 @@ TEST_F(GaitTest, FailedSaveLeavesTheExistingFileIntact) {
   EXPECT_THROW(saveGait(bad, file), InputError);
   bad = makeGait(0.2);
   bad.q = Eigen::MatrixXd::Zero(6, 4);  // 4 columns for 5 coordinates
-  try {
-    saveGait(bad, file);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'q': expected 5 columns"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { saveGait(bad, file); }, "key 'q': expected 5 columns");
   EXPECT_EQ(readAll(file), before);
 
   // A missing directory: an error, nothing created, and the existing file untouched.
@@ -541,13 +507,8 @@ TEST_F(GaitTest, LibraryValidationErrors) {
   const nlohmann::json good = nlohmann::json::parse(readAll(dir_ / "lib.json"));
   auto expectError = [&](const nlohmann::json& j, const std::string& message) {
     writeAll(dir_ / "bad.json", j.dump());
-    try {
-      (void)loadGaitLibrary(dir_ / "bad.json");
-      ADD_FAILURE() << "no error, expected " << message;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("bad.json: "), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { (void)loadGaitLibrary(dir_ / "bad.json"); }, {"bad.json: ", message},
+                                    "expected " + message);
   };
   nlohmann::json j = good;
   j["gaits"][1]["model"] = "other";
@@ -705,12 +666,7 @@ TEST(GaitBlend, OutputsMatchedByNameNotOrder) {
 TEST(GaitBlend, IncompatibleGaitsAreRejected) {
   GaitLibrary lib = makeLibrary();
   lib.gaits[1].outputs[3].coeffs.pop_back();
-  try {
-    (void)interpolate(lib, 0.1);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("output 'swing_y'"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { (void)interpolate(lib, 0.1); }, "output 'swing_y'");
   lib = makeLibrary();
   lib.gaits[2].outputs[4].name = "swing_zz";
   EXPECT_THROW((void)interpolate(lib, 0.3), InputError);
