@@ -102,7 +102,7 @@ target_link_libraries(hzdhlip_sim PUBLIC hzdhlip::core
 # viz: plots, rendering and video; MuJoCo's renderer needs a GL context from GLFW
 # (MuJoCo loads libGL itself at run time).
 hzdhlip_add_library(viz viz)
-target_link_libraries(hzdhlip_viz PUBLIC hzdhlip::core PRIVATE glfw spdlog::spdlog)
+target_link_libraries(hzdhlip_viz PUBLIC hzdhlip::core PRIVATE hzdhlip::sim glfw spdlog::spdlog)
 
 # Every folder of src/hzdhlip/ with sources must belong to a library.
 get_property(assigned GLOBAL PROPERTY HZDHLIP_LIBRARY_FOLDERS)

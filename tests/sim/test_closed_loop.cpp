@@ -14,50 +14,19 @@
 #include <string>
 #include <vector>
 
+#include "hzdhlip/sim/log_reader.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/sim_support.hpp"
 
 namespace hzdhlip::sim {
 namespace {
 
-const SimSetup& setup() {
-  static const SimSetup s = loadSimSetup({}, {}, {}, {});
-  return s;
-}
+const SimSetup& setup() { return testing::bundledSetup(); }
 
 SimResult run(const std::string& scenario) {
   return simulate(setup(), loadScenario(dataDir() / "scenarios" / scenario));
-}
-
-using Columns = std::map<std::string, std::vector<double>>;
-
-// The columns of a CSV log by name; `stance` reads as 0 (left) or 1 (right).
-Columns readColumns(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    std::string name;
-    while (std::getline(ss, name, ',')) names.push_back(name);
-  }
-  Columns cols;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string f;
-    for (size_t i = 0; std::getline(ss, f, ',') && i < names.size(); ++i) {
-      char* end = nullptr;
-      const double v = std::strtod(f.c_str(), &end);
-      if (f == "left" || f == "right") {
-        cols[names[i]].push_back(f == "left" ? 0.0 : 1.0);
-      } else {
-        cols[names[i]].push_back(end != f.c_str() && *end == '\0' ? v : std::nan(""));
-      }
-    }
-  }
-  return cols;
 }
 
 // The pre-impact COM state (relative to the stance foot) and the H-LIP orbit the controller
@@ -66,15 +35,15 @@ struct ImpactErrors {
   int impacts = 0;
   double p = 0, v = 0;  // largest |error| over both planes [m], [m/s]
 };
-ImpactErrors impactErrors(const Columns& c, double t_min) {
+ImpactErrors impactErrors(const LogTable& c, double t_min) {
   ImpactErrors e;
-  const auto& steps = c.at("steps");
+  const auto& steps = c.column("steps");
   for (size_t i = 1; i < steps.size(); ++i) {
     const size_t k = i - 1;  // the last tick before the impact
-    if (steps[i] == steps[k] || c.at("t")[k] < t_min) continue;
+    if (steps[i] == steps[k] || c.column("t")[k] < t_min) continue;
     ++e.impacts;
-    e.p = std::max({e.p, std::abs(c.at("com_x")[k] - c.at("nom_p_x")[k]), std::abs(c.at("com_y")[k] - c.at("nom_p_y")[k])});
-    e.v = std::max({e.v, std::abs(c.at("com_vx")[k] - c.at("nom_v_x")[k]), std::abs(c.at("com_vy")[k] - c.at("nom_v_y")[k])});
+    e.p = std::max({e.p, std::abs(c.column("com_x")[k] - c.column("nom_p_x")[k]), std::abs(c.column("com_y")[k] - c.column("nom_p_y")[k])});
+    e.v = std::max({e.v, std::abs(c.column("com_vx")[k] - c.column("nom_v_x")[k]), std::abs(c.column("com_vy")[k] - c.column("nom_v_y")[k])});
   }
   return e;
 }
@@ -92,7 +61,7 @@ TEST(SimClosedLoop, WalksInPlace) {
   // In steady state every impact is on the H-LIP orbit within the push-recovery thresholds
   // (0.02 m, 0.1 m/s; measured 0.015 m, 0.033 m/s). Before step-time adaptation the orbit
   // settled 0.02 m / 0.07 m/s narrower than nominal.
-  const Columns c = readColumns(csv);
+  const LogTable c = readLog(csv);
   std::filesystem::remove(csv);
   const ImpactErrors e = impactErrors(c, 3.0);
   EXPECT_GE(e.impacts, 25);
@@ -105,21 +74,21 @@ TEST(SimClosedLoop, WalksInPlace) {
   // from t = 1 s on, |ΔL_z − ∫ (yaw_moment_left + yaw_moment_right) dt| stays below
   // 0.004 N m s while L_z itself swings by about ±0.02. (Measured: yaw-rate error 0.05 of
   // a 0.71 rad/s peak, from the finite differences.)
-  const auto& t = c.at("t");
-  const auto& yaw = c.at("torso_yaw");
-  const auto& wz = c.at("yaw_rate");
-  const auto& lz = c.at("ang_mom_z");
-  const auto& ml = c.at("yaw_moment_left");
-  const auto& mr = c.at("yaw_moment_right");
+  const auto& t = c.column("t");
+  const auto& yaw = c.column("torso_yaw");
+  const auto& wz = c.column("yaw_rate");
+  const auto& lz = c.column("ang_mom_z");
+  const auto& ml = c.column("yaw_moment_left");
+  const auto& mr = c.column("yaw_moment_right");
   ASSERT_GT(t.size(), 1000u);
   const double dt = t[1] - t[0];
   double rate_err = 0, rate_max = 0, balance_err = 0, lz_max = 0;
   const size_t w = static_cast<size_t>(std::lround(0.05 / dt));
   for (size_t i = static_cast<size_t>(1.0 / dt); i + w < t.size(); ++i) {
     // World ω_z = ψ̇ − sin θ φ̇ (roll φ, pitch θ).
-    const double droll = (c.at("torso_roll")[i + 1] - c.at("torso_roll")[i - 1]) / (2 * dt);
+    const double droll = (c.column("torso_roll")[i + 1] - c.column("torso_roll")[i - 1]) / (2 * dt);
     const double dyaw = (yaw[i + 1] - yaw[i - 1]) / (2 * dt);
-    rate_err = std::max(rate_err, std::abs(dyaw - std::sin(c.at("torso_pitch")[i]) * droll - wz[i]));
+    rate_err = std::max(rate_err, std::abs(dyaw - std::sin(c.column("torso_pitch")[i]) * droll - wz[i]));
     rate_max = std::max(rate_max, std::abs(wz[i]));
     lz_max = std::max(lz_max, std::abs(lz[i]));
     if (i % w == 0) {
@@ -135,10 +104,10 @@ TEST(SimClosedLoop, WalksInPlace) {
   // Contact flags: mid-stance (τ in [0.2, 0.6]; the old stance foot lifts by τ ≈ 0.15) the stance foot is down and the swing foot up.
   int mid = 0, agree = 0;
   for (size_t i = static_cast<size_t>(1.0 / dt); i < t.size(); ++i) {
-    if (c.at("tau")[i] < 0.2 || c.at("tau")[i] > 0.6) continue;
-    const bool left = c.at("stance")[i] == 0;
+    if (c.column("tau")[i] < 0.2 || c.column("tau")[i] > 0.6) continue;
+    const bool left = c.column("stance")[i] == 0;
     ++mid;
-    if (c.at("contact_left")[i] == (left ? 1 : 0) && c.at("contact_right")[i] == (left ? 0 : 1)) ++agree;
+    if (c.column("contact_left")[i] == (left ? 1 : 0) && c.column("contact_right")[i] == (left ? 0 : 1)) ++agree;
   }
   EXPECT_GT(mid, 1000);
   EXPECT_GT(agree, 0.99 * mid);
@@ -154,9 +123,11 @@ TEST(SimClosedLoop, WalksForwardAt0p5) {
 // The paper's push-recovery figure: the bundled lateral push (60 N for 0.1 s while walking
 // in place) is recovered within 4 steps (measured 4).
 TEST(SimClosedLoop, BundledLateralPushRecoveredWithinFourSteps) {
-  const SimResult r = run("push_lateral.yaml");
+  const Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
+  const SimResult r = simulate(setup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;
   ASSERT_EQ(r.pushes.size(), 1u);
+  testing::expectPushReachedTheRobot(r.pushes[0], sc);
   EXPECT_TRUE(r.pushes[0].recovered);
   EXPECT_LE(r.pushes[0].recovery_steps, 4);
 }
@@ -180,9 +151,11 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
       ASSERT_EQ(r.pushes.size(), 1u);
       const std::string what = "push fy = " + std::to_string(fy) + " N at t = " + std::to_string(t) + " s";
       EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
+      testing::expectPushReachedTheRobot(r.pushes[0], sc, what);
       EXPECT_TRUE(r.pushes[0].recovered) << what;
       EXPECT_LE(r.pushes[0].recovery_steps, 15) << what;
-      std::printf("  %s: %d steps\n", what.c_str(), r.pushes[0].recovery_steps);
+      std::printf("  %s: %d steps (peak error %.3f m, %.3f m/s)\n", what.c_str(), r.pushes[0].recovery_steps,
+                  r.pushes[0].peak_error_p, r.pushes[0].peak_error_v);
       within4 += r.pushes[0].recovered && r.pushes[0].recovery_steps <= 4;
     }
   }

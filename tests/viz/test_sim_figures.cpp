@@ -1,16 +1,17 @@
 // The figures of a walking run from its CSV log (viz::writeSimFigures) on short real runs:
-// 3 s of walking in place, 3.5 s with a lateral push at 1.5 s, and 9 s across a low pile of
-// mats.
+// 3 s of walking in place, 3.5 s with a lateral push at 1.5 s, and 9 s up a 10° slope.
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
+#include "hzdhlip/sim/log_reader.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/viz/sim_figures.hpp"
 #include "viz_test_util.hpp"
+#include "support/sim_support.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip::viz {
 namespace {
@@ -18,10 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchDir;
 
-const sim::SimSetup& setup() {
-  static const sim::SimSetup s = sim::loadSimSetup({}, {}, {}, {});
-  return s;
-}
+const sim::SimSetup& setup() { return testing::bundledSetup(); }
 
 // A scenario file and the CSV log of its run, made once per scenario text.
 struct SimRun {
@@ -113,63 +111,36 @@ TEST(VizSimFigures, PushRunAddsPushRecovery) {
   for (const auto& f : files) expectFigure(f);
 }
 
-// A real crossing: 0.3 m/s over a low pile of mats (at most 2 cm, between x = 0.5 and 2 m;
-// the 2-4 cm default mats would not fit under 2 cm), 9 s.
-const SimRun& roughRun() {
+// A real climb: 0.3 m/s up a 10° slope (from x = 0.5 m, 1.5 m long, to 0.26 m) and on along
+// its top, 9 s. Deterministic ground: no seed picked among those that happen to cross.
+const SimRun& slopeRun() {
   static const SimRun r(
       "duration: 9.0\ncommand:\n  - [0.0, 0.0, 0.0, 0.0]\n  - [1.0, 0.3, 0.0, 0.0]\n"
-      "terrain: {type: rough, max_height: 0.02, mat_thickness: [0.01, 0.02], region_x: [0.5, 2.0]}\n"
-      // The settings for unknown terrain (docs/controller.md, as in the bundled rough-terrain
-      // scenario): without them the HZD gaits'
-      // 4 cm swing catches a mat edge.
-      "controller: {swing: {clearance: 0.03, descent_speed: 0.5, hold: {gain: 0.3}, measured_axes: [1, 1, 0]},"
-      " touchdown: {min_phase: 0.6}}\n"
-      // A pile the bundled controller crosses (seeds 0-7 of this pile: 5 of 8 crossed; this
-      // test is about the figure drawn from a real crossing, not the rate: see the sweep).
-      "seed: 2\n");
+      "terrain: {type: slope, angle: 0.1745, start: 0.5, length: 1.5}\n");
   return r;
 }
 
-// A column of the simulator's CSV log by name.
-std::vector<double> logColumn(const fs::path& csv, const std::string& name) {
-  std::ifstream in(csv);
-  std::string line, field;
-  std::getline(in, line);
-  std::stringstream header(line);
-  int index = -1;
-  for (int i = 0; std::getline(header, field, ','); ++i) {
-    if (field == name) index = i;
-  }
-  std::vector<double> v;
-  if (index < 0) return v;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    for (int i = 0; std::getline(row, field, ','); ++i) {
-      if (i == index) v.push_back(std::stod(field));
-    }
-  }
-  return v;
-}
-
-TEST(VizSimFigures, TerrainTrackingFromARealCrossing) {
-  const SimRun& run = roughRun();
+TEST(VizSimFigures, TerrainTrackingFromARealClimb) {
+  const SimRun& run = slopeRun();
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
-  // The robot stood on the mats and walked past them: stance feet above 5 mm, and the last
-  // stance foot beyond x = 2 m (where the last mat centres are).
-  const auto foot_x = logColumn(run.log, "stance_foot_x"), foot_z = logColumn(run.log, "stance_foot_z");
-  ASSERT_EQ(foot_z.size(), foot_x.size());
-  ASSERT_FALSE(foot_z.empty());
+  // The robot stood on the slope and walked up it: the figure's stance-foot heights are the
+  // log's, touchdowns from x = 1 m on are above 5 mm, and the last stance foot is higher than
+  // 0.1 m (0.176 m of rise per metre of slope).
+  const sim::LogTable table = sim::readLog(run.log);
+  const auto& foot_x = table.column("stance_foot_x");
+  const auto& foot_z = table.column("stance_foot_z");
   const SimLog log = readSimLog(run.log);
   ASSERT_EQ(log.stance_foot_z, foot_z);
-  int on_mats = 0;
+  ASSERT_EQ(log.stance_foot_x, foot_x);
+  int on_slope = 0;
   const Touchdowns td = touchdowns(log);
   std::size_t i = 0;
   for (double t : td.t) {
     while (i + 1 < log.size() && log.t[i] < t + 0.02) ++i;  // shortly after the touchdown
-    if (foot_z[i] > 0.005) ++on_mats;
+    if (foot_x[i] > 1.0 && foot_z[i] > 0.005) ++on_slope;
   }
-  EXPECT_GE(on_mats, 5) << "touchdowns on the mats";
-  EXPECT_GT(foot_x.back(), 2.0) << "walked across the pile";
+  EXPECT_GE(on_slope, 5) << "touchdowns on the slope";
+  EXPECT_GT(foot_z.back(), 0.1) << "walked up the slope";
   ScratchDir out;
   const auto files = writeSimFigures(out / "plots", run.log, setup().library, run.scenario);
   ASSERT_EQ(names(files),
@@ -198,13 +169,8 @@ TEST(VizSimFigures, BadLogIsAnInputErrorAndWritesNothing) {
   const fs::path csv = out / "log.csv";
   { std::ofstream(csv) << "t,cmd_vx\n0.0,0.0\n"; }
   const fs::path dir = out / "plots";
-  try {
-    writeSimFigures(dir, csv, setup().library, walkRun().scenario);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("log.csv"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("cmd_vy"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { writeSimFigures(dir, csv, setup().library, walkRun().scenario); },
+                                  {"log.csv", "cmd_vy"});
   EXPECT_FALSE(fs::exists(dir));
   EXPECT_THROW(readSimLog(out / "missing.csv"), InputError);
 }

@@ -1,3 +1,4 @@
+// The figures of a walking run drawn from its CSV log (sim_figures.hpp).
 #include "hzdhlip/viz/sim_figures.hpp"
 
 #include <spdlog/fmt/fmt.h>
@@ -13,37 +14,12 @@
 #include <numeric>
 #include <set>
 
+#include "hzdhlip/sim/log_reader.hpp"
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::viz {
 namespace fs = std::filesystem;
 namespace {
-
-// Splits one CSV line at commas (the log has no quoted fields).
-void splitLine(const std::string& line, std::vector<std::string_view>& fields) {
-  fields.clear();
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    const std::size_t end = comma == std::string::npos ? line.size() : comma;
-    std::size_t e = end;
-    if (e > start && line[e - 1] == '\r') --e;
-    fields.emplace_back(line.data() + start, e - start);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-}
-
-double parseNumber(std::string_view field, const fs::path& csv, long line, const std::string& column) {
-  const std::string s(field);
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size()) {
-    throw InputError(csv.string() + ": line " + std::to_string(line) + ": column '" + column +
-                     "': expected a number, got '" + s + "'");
-  }
-  return v;
-}
 
 std::vector<double> slice(const std::vector<double>& v, std::size_t i0, std::size_t i1) {
   return std::vector<double>(v.begin() + static_cast<long>(i0), v.begin() + static_cast<long>(i1));
@@ -54,69 +30,27 @@ std::string speed(double v) { return fmt::format("{:.2f} m/s", v); }
 }  // namespace
 
 SimLog readSimLog(const fs::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw InputError(csv.string() + ": cannot open the CSV log");
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(csv.string() + ": empty CSV log (no header)");
-  std::vector<std::string_view> fields;
-  splitLine(line, fields);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t i = 0; i < fields.size(); ++i) col[std::string(fields[i])] = i;
-
+  const sim::LogTable table = sim::readLog(csv);
   SimLog log;
-  struct Column {
-    const char* name;
-    std::vector<double>* out;
-  };
-  std::vector<Column> doubles = {
-      {"t", &log.t},
-      {"cmd_vx", &log.cmd_vx},
-      {"cmd_vy", &log.cmd_vy},
-      {"cmd_yaw_rate", &log.cmd_yaw_rate},
-      {"stance_foot_x", &log.stance_foot_x},
-      {"stance_foot_y", &log.stance_foot_y},
-      {"heading", &log.heading},
-      {"com_x", &log.com_x},
-      {"com_y", &log.com_y},
-      {"com_vx", &log.com_vx},
-      {"com_vy", &log.com_vy},
-      {"torso_yaw", &log.torso_yaw},
-      {"fx", &log.fx},
-      {"fy", &log.fy},
-      {"fz", &log.fz},
-  };
-  std::vector<std::size_t> index(doubles.size());
-  for (std::size_t k = 0; k < doubles.size(); ++k) {
-    const auto it = col.find(doubles[k].name);
-    if (it == col.end()) {
-      throw InputError(csv.string() + ": the CSV log has no column '" + doubles[k].name + "'");
-    }
-    index[k] = it->second;
+  for (auto [name, out] : {std::pair{"t", &log.t},
+                           {"cmd_vx", &log.cmd_vx},
+                           {"cmd_vy", &log.cmd_vy},
+                           {"cmd_yaw_rate", &log.cmd_yaw_rate},
+                           {"stance_foot_x", &log.stance_foot_x},
+                           {"stance_foot_y", &log.stance_foot_y},
+                           {"heading", &log.heading},
+                           {"com_x", &log.com_x},
+                           {"com_y", &log.com_y},
+                           {"com_vx", &log.com_vx},
+                           {"com_vy", &log.com_vy},
+                           {"torso_yaw", &log.torso_yaw},
+                           {"fx", &log.fx},
+                           {"fy", &log.fy},
+                           {"fz", &log.fz}}) {
+    *out = table.column(name);
   }
-  // Optional columns: read when the log has them.
-  if (const auto it = col.find("stance_foot_z"); it != col.end()) {
-    doubles.push_back({"stance_foot_z", &log.stance_foot_z});
-    index.push_back(it->second);
-  }
-  const auto steps_it = col.find("steps");
-  if (steps_it == col.end()) throw InputError(csv.string() + ": the CSV log has no column 'steps'");
-  const std::size_t steps_col = steps_it->second;
-  const std::size_t ncols = fields.size();
-
-  long lineno = 1;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.empty() || line == "\r") continue;
-    splitLine(line, fields);
-    if (fields.size() < ncols) {
-      throw InputError(csv.string() + ": line " + std::to_string(lineno) + ": expected " +
-                       std::to_string(ncols) + " columns, got " + std::to_string(fields.size()));
-    }
-    for (std::size_t k = 0; k < doubles.size(); ++k) {
-      doubles[k].out->push_back(parseNumber(fields[index[k]], csv, lineno, doubles[k].name));
-    }
-    log.steps.push_back(static_cast<int>(std::lround(parseNumber(fields[steps_col], csv, lineno, "steps"))));
-  }
+  if (table.has("stance_foot_z")) log.stance_foot_z = table.column("stance_foot_z");  // optional
+  for (const double s : table.column("steps")) log.steps.push_back(static_cast<int>(std::lround(s)));
   return log;
 }
 
