@@ -147,10 +147,11 @@ int checkOutputs(const Resolved& r, const dyn::Model& model, const RobotConfig& 
     const std::string prefix = r.model.string() + ": ";  // the finding names the file already
     if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
     out.push_back({Severity::Error, "outputs", r.model_label, what,
-                   "the gait optimiser's outputs (COM height, torso roll/pitch/yaw, swing foot x/y/z, the swing hip's "
-                   "first joint, every actuated joint outside the legs) match the actuators only for legs of four "
-                   "actuated joints (this model: " + std::to_string(legs.actuated[0]) + " left, " +
-                       std::to_string(legs.actuated[1]) + " right); other legs are not supported by the optimiser yet"});
+                   "the gait optimiser's outputs (COM height, torso roll and pitch, swing foot x/y/z; with legs of "
+                   "four joints also the torso's yaw and the swing hip's first joint; every actuated joint outside "
+                   "the legs) match the actuators for legs of three or four actuated joints (this model: " +
+                       std::to_string(legs.actuated[0]) + " left, " + std::to_string(legs.actuated[1]) +
+                       " right); other legs are not supported by the optimiser"});
     return -1;
   }
 }

@@ -6,13 +6,13 @@
 
 #include <filesystem>
 
-#include "cli_run.hpp"
-#include "model/robot_variants.hpp"
+#include "support/run_tool.hpp"
+#include "support/robot_variants.hpp"
 
 namespace hzdhlip {
 namespace {
 
-using test::runTool;
+using testing::runTool;
 
 std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
@@ -108,24 +108,17 @@ TEST(CliCheck, TheThreeJointBipedWithMidNameSidesIsRefused) {
   EXPECT_TRUE(r.has("defaults", "warning", "ADAM's")) << r.j.dump(2);
 }
 
-TEST(CliCheck, TheThreeJointBipedNamedForTheMirrorHasTooFewOutputs) {
+TEST(CliCheck, TheThreeJointBipedNamedForTheMirrorHasTheOptimisersOutputs) {
   const auto v = test::biped3Prefixed("cli_prefixed");
-  // Its mirror resolves; ADAM's library does not fit it, and the optimiser's outputs do not
-  // match its 6 actuators (legs of 3 joints).
+  // Its mirror resolves and the optimiser's outputs (legs of 3 joints: COM height, torso roll
+  // and pitch, swing foot) match its 6 actuators; ADAM's library does not fit it.
   const Report r = checkJson("--robot " + q(v.robot()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.j["checks"]["mirror"], "ok") << r.j.dump(2);
+  EXPECT_EQ(r.j["checks"]["outputs"], "ok") << r.j.dump(2);
+  EXPECT_EQ(r.j["outputs"], 6) << r.j.dump(2);
   EXPECT_TRUE(r.has("library", "error", "20 coordinates")) << r.j.dump(2);
-  EXPECT_TRUE(r.has("outputs", "error", "expected as many as the actuators (6)")) << r.j.dump(2);
-  EXPECT_TRUE(r.has("outputs", "error", "this model: 3 left, 3 right")) << r.j.dump(2);
   EXPECT_TRUE(r.has("defaults", "warning", "ADAM's options")) << r.j.dump(2);
-  // gait stops at the same finding, before the solve.
-  const auto g = runTool("gait --vx 0 --robot " + q(v.robot()) + " --out " + q(v.dir / "g.yaml"));
-  EXPECT_EQ(g.code, 2);
-  EXPECT_NE(g.err.find("hzdhlip: warning: "), std::string::npos) << g.err;
-  EXPECT_NE(g.err.find("ADAM's options"), std::string::npos) << g.err;
-  EXPECT_NE(g.err.find("expected as many as the actuators (6)"), std::string::npos) << g.err;
-  EXPECT_FALSE(std::filesystem::exists(v.dir / "g.yaml"));
 }
 
 TEST(CliCheck, ErrorsAboutDefaultFilesSayTheyAreAdams) {
@@ -141,16 +134,17 @@ TEST(CliCheck, ErrorsAboutDefaultFilesSayTheyAreAdams) {
       << r.j.dump(2);
 }
 
-TEST(CliCheck, BoltFailsOnlyWhereTheOptimiserLacksThreeJointLegs) {
+// The second bundled robot is ready: every check passes, with its own gait library (made by
+// the optimiser on its 3-joint legs: 6 outputs for 6 actuators) and optimiser options.
+TEST(CliCheck, BoltIsReady) {
   const auto bolt = dataDir() / "models" / "bolt";
   const Report r = checkJson("--robot " + q(bolt / "robot.yaml") + " --config " + q(bolt / "hzd.yaml"));
-  EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.j["errors"], 2) << r.j.dump(2);
+  EXPECT_EQ(r.code, 0) << r.j.dump(2);
+  EXPECT_EQ(r.j["errors"], 0) << r.j.dump(2);
   EXPECT_EQ(r.j["warnings"], 0) << r.j.dump(2);
-  EXPECT_TRUE(r.has("outputs", "error", "this model: 3 left, 3 right")) << r.j.dump(2);
-  EXPECT_TRUE(r.has("library", "error", "ADAM's default gait library")) << r.j.dump(2);
+  EXPECT_EQ(r.j["outputs"], 6) << r.j.dump(2);
   for (const char* ok : {"robot", "base", "actuators", "torso", "feet", "model", "mirror", "negate", "standing", "limits",
-                         "gains", "defaults", "config"}) {
+                         "gains", "library", "defaults", "config", "outputs"}) {
     EXPECT_EQ(r.j["checks"][ok], "ok") << ok << "\n" << r.j.dump(2);
   }
 }

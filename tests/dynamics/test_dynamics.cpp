@@ -11,6 +11,7 @@
 #include "hzdhlip/dynamics/model.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip::dyn {
 namespace {
@@ -302,12 +303,29 @@ TEST(DynamicsModel, RejectsBallJoints) {
 }
 
 TEST(DynamicsModel, MalformedModelErrorNamesFile) {
-  try {
-    loadMujocoModelFromString("<mujoco><worldbody><body><joint type=\"bogus\"/></body></worldbody></mujoco>", "bad.xml");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.xml: MuJoCo:"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming(
+      [] {
+        loadMujocoModelFromString("<mujoco><worldbody><body><joint type=\"bogus\"/></body></worldbody></mujoco>",
+                                  "bad.xml");
+      },
+      "bad.xml: MuJoCo:");
+}
+
+// One floating base: the model records it (base, baseQ) and refuses a second one, naming it.
+TEST(DynamicsModel, RecordsItsOneFloatingBaseAndRefusesASecond) {
+  const auto adam = loadAdam();
+  const Model model = buildModel(adam.get());
+  ASSERT_GE(model.base, 0);
+  EXPECT_TRUE(model.baseJoint().free);
+  EXPECT_EQ(adam->jnt_type[model.baseJoint().mj_joint], mjJNT_FREE);
+  EXPECT_EQ(model.baseQ(), model.baseJoint().q_index);
+
+  const char* two = R"(<mujoco><worldbody>
+      <body name="a"><freejoint name="fa"/><geom size="0.1"/></body>
+      <body name="b" pos="1 0 0"><freejoint name="fb"/><geom size="0.1"/></body>
+    </worldbody></mujoco>)";
+  auto m = loadMujocoModelFromString(two);
+  testing::expectInputErrorNaming([&] { buildModel(m.get()); }, "'fb' is a second floating base");
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzd/small_problem.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
@@ -127,21 +128,11 @@ TEST(HzdConfig, DefaultFileLoadsAndBadKeysAreNamed) {
   {
     std::ofstream(f) << "intervals: 10\nfoo: 1\n";
   }
-  try {
-    loadHzdConfig(f);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'foo'"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { loadHzdConfig(f); }, "unknown key 'foo'");
   {
     std::ofstream(f) << "intervals: 1\n";
   }
-  try {
-    loadHzdConfig(f);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("intervals"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { loadHzdConfig(f); }, "intervals");
   {
     std::ofstream(f) << "z0: [1, 2]\n";
   }
@@ -180,13 +171,7 @@ TEST(HzdConfig, TerrainOptionsAreSubMapsOfTheirOwn) {
   };
   for (const auto& b : bad) {
     std::ofstream(f) << b.yaml;
-    try {
-      loadHzdConfig(f);
-      ADD_FAILURE() << "no error for " << b.yaml;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(b.needle), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { loadHzdConfig(f); }, {b.needle, f}, b.yaml);
   }
   std::filesystem::remove(f);
 }

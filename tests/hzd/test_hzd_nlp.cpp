@@ -13,6 +13,8 @@
 #include "hzdhlip/hzd/problem.hpp"
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzd/small_problem.hpp"
+#include "support/expect_input_error.hpp"
+#include "support/robot_variants.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
@@ -88,8 +90,8 @@ TEST(HzdDerivatives, EveryBlockHessianMatchesFiniteDifferencesOfItsJacobian) {
 }
 
 // The assembled NLP against its own function values, at two random points (the Hessian at one).
-TEST(HzdNlp, AssembledDerivativesMatchFiniteDifferencesOfTheNlp) {
-  const GaitProblem p(adam(), smallConfig(), 0.2);
+void expectAssembledDerivativesMatchFiniteDifferences(const Biped& biped, const HzdConfig& config) {
+  const GaitProblem p(biped, config, 0.2);
   for (unsigned seed : {1u, 2u}) {
     const Eigen::VectorXd x = perturbedGuess(p, seed);
     GaitNlp nlp(p, x, nullptr);
@@ -179,6 +181,41 @@ TEST(HzdNlp, AssembledDerivativesMatchFiniteDifferencesOfTheNlp) {
     EXPECT_LE(off.cwiseAbs().maxCoeff(), 1e-5 * hscale) << "Hessian non-zero outside the pattern";
     EXPECT_EQ(nlp.patternMisses(), 0);
   }
+}
+
+TEST(HzdNlp, AssembledDerivativesMatchFiniteDifferencesOnAdam) {
+  expectAssembledDerivativesMatchFiniteDifferences(adam(), smallConfig());
+}
+
+// A second robot with its own robot file: the 3-joint-a-leg fixture (tests/fixtures/
+// biped3_LR.xml, names the mirror describes), whose outputs leave out the torso's yaw and the
+// swing hip (6 outputs, 6 actuators).
+TEST(HzdNlp, AssembledDerivativesMatchFiniteDifferencesOnTheThreeJointBiped) {
+  const auto v = test::biped3Prefixed("hzd_nlp");
+  const Biped b = loadBiped(v.robot());
+  ASSERT_EQ(b.outputs(), 6);
+  EXPECT_EQ(b.output_names, (std::vector<std::string>{"com_z", "torso_roll", "torso_pitch", "swing_x", "swing_y", "swing_z"}));
+  // Its own sizes: the hips 0.26 m apart, legs of 0.6 m (the COM at 0.74 m standing straight).
+  HzdConfig config = smallConfig();
+  config.step_width = 0.22;
+  config.z0 = 0.55;
+  expectAssembledDerivativesMatchFiniteDifferences(b, config);
+}
+
+// Legs the outputs are not defined for (five joints each: a twist and a toe joint added
+// below each knee) are refused, naming the joint counts.
+TEST(HzdRobot, LegsOfOtherThanThreeOrFourJointsAreRefused) {
+  const auto v = test::biped3(
+      "hzd_five_joint_legs",
+      {{"\"(\\w+)_L_joint\"", "\"L_$1\""},
+       {"\"(\\w+)_R_joint\"", "\"R_$1\""},
+       {"(<joint name=\"([LR])_knee\"[^>]*/>)",
+        "$1<joint name=\"$2_twist\" axis=\"0 0 1\" range=\"-0.3 0.3\"/><joint name=\"$2_toe\" axis=\"1 0 0\" range=\"-0.3 0.3\"/>"},
+       {"(<motor name=\"([LR])_knee\"[^>]*/>)",
+        "$1<motor name=\"$2_twist\" joint=\"$2_twist\"/><motor name=\"$2_toe\" joint=\"$2_toe\"/>"}},
+      "mirror: {left_prefix: L_, right_prefix: R_, negate: [abad, twist, toe]}\n");
+  testing::expectInputErrorNaming([&] { loadBiped(v.robot()); },
+                                  {"legs of 3 or 4 joints", "the stance leg has 5, the swing leg 5"});
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "hzdhlip/hzd/solver.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/run_tool.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
@@ -308,16 +309,9 @@ TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
 // ---- Command line: failures write nothing.
 
 int runCli(const std::string& args, std::string* out = nullptr) {
-  const std::string cmd = std::string("'") + HZDHLIP_CLI + "' " + args + " 2>/dev/null";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[4096];
-  size_t n;
-  std::string o;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) o.append(buf, n);
-  const int status = ::pclose(pipe);
-  if (out) *out = o;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const testing::CliResult r = testing::runTool(args);
+  if (out) *out = r.out;
+  return r.code;
 }
 
 TEST(HzdCli, BadInputExitsTwoAndWritesNothing) {
@@ -351,14 +345,11 @@ TEST(HzdCli, SolverFailureExitsOneAndLeavesAnExistingFile) {
   EXPECT_EQ(line, "old content");
 }
 
-// Runs the tool with stderr captured (runCli discards it).
+// Runs the tool with stderr captured.
 int runCliWithStderr(const std::string& args, std::string& err) {
-  const std::string log = ::testing::TempDir() + "hzd_cli_stderr.txt";
-  const std::string cmd = std::string("'") + HZDHLIP_CLI + "' " + args + " >/dev/null 2>'" + log + "'";
-  const int status = std::system(cmd.c_str());
-  err = readTextFile(log);
-  std::filesystem::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const testing::CliResult r = testing::runTool(args);
+  err = r.err;
+  return r.code;
 }
 
 std::string fileBytes(const std::string& f) { return readTextFile(f); }
@@ -467,8 +458,9 @@ namespace hzdhlip::hzd {
 namespace {
 
 // The bundled libraries (built by `hzdhlip library`; docs/hzd.md): the default one (coarse
-// options), the one at the default resolution (10 intervals, degree 5) and the one for
-// unknown ground (data/hzd/terrain.yaml, -0.5 .. 1.0 m/s). Both cover
+// options), the one at the default resolution (10 intervals, degree 5), the one for
+// unknown ground (data/hzd/terrain.yaml, -0.5 .. 1.0 m/s), and Bolt's (its 3-joint legs,
+// data/models/bolt/hzd.yaml, the default resolution). All cover
 // -0.3 .. 0.5 m/s in steps of 0.1 at least. Every gait: the speeds covered, the pre-impact COM
 // on the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at
 // the nodes, the impact map + relabelling taking the pre-impact state onto node 0, and (c)
@@ -476,11 +468,14 @@ namespace {
 // over the gaits, measured: |Δq| 3.4e-2, |Δq̇| 0.81 for the coarse library (the fast gaits;
 // tolerance 0.05, 1.0); 2.4e-3, 5.1e-2 at the default resolution (4.7e-4, 7.3e-3 up to
 // 0.8 m/s; tolerance 1e-2, 0.1); 4.4e-3, 0.115 for the terrain library (the 0 m/s gait;
-// tolerance 1e-2, 0.2). No shin capsule below the ground at a node, in all three.
+// tolerance 1e-2, 0.2); 8.9e-4, 1.5e-2 for Bolt's (tolerance 5e-3, 0.05). No shin capsule below
+// the ground at a node, in the libraries of a robot with shins.
 struct BundledLibrary {
   const char* file;
   int nodes, degree;
   double tol_q, tol_qd;  // (c): RK4 from node 0 with the gait's torques vs the pre-impact state
+  const char* robot = "adam";  // data/models/ROBOT/robot.yaml
+  double torque_limit = 33.5;  // the robot's actuator bound [N m]
 };
 
 class HzdBundledLibrary : public ::testing::TestWithParam<BundledLibrary> {};
@@ -490,7 +485,7 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
   const auto file = dataDir() / "gaits" / bl.file;
   ASSERT_TRUE(std::filesystem::exists(file)) << file;
   const GaitLibrary lib = loadGaitLibrary(file);
-  const Biped b = loadBiped(defaultRobotConfigPath());
+  const Biped b = loadBiped(dataDir() / "models" / bl.robot / "robot.yaml");
   auto mj = loadMujocoModel(b.model_file);
   ASSERT_GE(lib.gaits.size(), 9u);
   EXPECT_LE(lib.gaits.front().vx, -0.3 + 1e-9);
@@ -510,7 +505,7 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
     EXPECT_NEAR(cd.x(), lam / std::tanh(lam * T / 2) * g.vx * T / 2, 1e-6);
     EXPECT_NEAR(c.y(), -g.step_width / 2, 1e-6);
     EXPECT_LE(g.solver.constraint_violation, 1e-6);
-    EXPECT_LE(g.torque.cwiseAbs().maxCoeff(), 33.5 + 1e-9);
+    EXPECT_LE(g.torque.cwiseAbs().maxCoeff(), bl.torque_limit + 1e-9);
     for (const auto& jm : b.model.joints) {
       if (jm.free || !mj->jnt_limited[jm.mj_joint]) continue;
       EXPECT_GE(g.q.col(jm.q_index).minCoeff(), mj->jnt_range[2 * jm.mj_joint] - 1e-8) << "joint " << jm.mj_joint;
@@ -518,7 +513,7 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
     }
     // No shin below the ground at a node: both capsules' lower ends at least their radius up.
     double shin_low = 1;
-    for (int k = 0; k < g.q.rows(); ++k) {
+    for (int k = 0; b.has_shins && k < g.q.rows(); ++k) {
       dyn::forwardKinematics(b.model, d, Eigen::VectorXd(g.q.row(k).transpose()));
       for (const auto* s : {&b.stance_shin, &b.swing_shin}) {
         shin_low = std::min(shin_low, dyn::framePosition(d, s->end).z() - b.shin_radius);
@@ -562,10 +557,12 @@ TEST_P(HzdBundledLibrary, SwingXIsMonotone) {
 INSTANTIATE_TEST_SUITE_P(Files, HzdBundledLibrary,
                          ::testing::Values(BundledLibrary{"adam_library.yaml", 9, 4, 0.05, 1.0},
                                            BundledLibrary{"adam_library_fine.yaml", 21, 5, 1e-2, 0.1},
-                                           BundledLibrary{"adam_library_terrain.yaml", 21, 5, 1e-2, 0.2}),
+                                           BundledLibrary{"adam_library_terrain.yaml", 21, 5, 1e-2, 0.2},
+                                           BundledLibrary{"bolt_library.yaml", 21, 5, 5e-3, 0.05, "bolt", 2.7}),
                          [](const ::testing::TestParamInfo<BundledLibrary>& i) {
                            const std::string f = i.param.file;
                            if (f.find("terrain") != std::string::npos) return std::string("Terrain");
+                           if (f.find("bolt") != std::string::npos) return std::string("Bolt");
                            return f.find("fine") != std::string::npos ? std::string("Fine") : std::string("Default");
                          });
 

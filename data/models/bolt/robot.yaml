@@ -1,6 +1,7 @@
 # Bolt (ODRI) for hzdhlip: what the MuJoCo model does not say. Keys: docs/robot-config.md.
 model: scene.xml
-controller: controller.yaml   # untuned starting gains (no gait library yet: README.md)
+library: ../../gaits/bolt_library.yaml   # hzdhlip library (README.md)
+controller: controller.yaml   # untuned starting gains (README.md)
 torso_body: base_link
 feet:
   left: {site: FL_FOOT, geom: FL_FOOT}

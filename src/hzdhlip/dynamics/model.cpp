@@ -1,3 +1,4 @@
+// Building the rigid-body model from a MuJoCo model: links, coordinates, actuation (model.hpp).
 #include "hzdhlip/dynamics/model.hpp"
 
 #include <cmath>
@@ -85,6 +86,9 @@ Model buildModel(const mjModel* m) {
       if (type == mjJNT_FREE) {
         if (njnt != 1 || parent.link != -1) {
           throw InputError("model: free joint '" + jname + "' must be the only joint of a body attached to the world");
+        }
+        if (model.base >= 0) {
+          throw InputError("model: free joint '" + jname + "' is a second floating base; one is supported (the robot's)");
         }
         const std::string base = nameOf(m, mjOBJ_JOINT, j, "base");
         model.base = static_cast<int>(model.joints.size());

@@ -1,3 +1,4 @@
+// The gait NLP's initial guesses: kinematic, and from a neighbouring gait (initial_guess.hpp).
 #include "hzdhlip/hzd/initial_guess.hpp"
 
 #include <algorithm>
@@ -11,16 +12,19 @@
 namespace hzdhlip::hzd {
 namespace {
 
-// Inverse kinematics for one node. Unknowns θ: base x, y, z and the leg joints below the
-// first one of each leg (ADAM: hip roll, hip pitch, knee); the other coordinates stay as
-// in `q`. Residual (9 for ADAM): p_st(q) = 0, c(q) − c_ref, p_sw(q) − p_sw,ref.
+// Inverse kinematics for one node. Unknowns θ: base x, y, z and the three joints of each leg
+// nearest its foot (ADAM: hip roll, hip pitch, knee; a 3-joint leg: all three); the other
+// coordinates stay as in `q`. Residual (9 for ADAM): p_st(q) = 0, c(q) − c_ref, p_sw(q) − p_sw,ref.
 struct NodeIk {
   const Biped& b;
   std::vector<int> unknowns;
   NodeIk(const Biped& biped) : b(biped) {
     for (int k = 0; k < 3; ++k) unknowns.push_back(b.base + k);
-    for (size_t i = 1; i < b.stance_chain.size(); ++i) unknowns.push_back(b.stance_chain[i]);
-    for (size_t i = 1; i < b.swing_chain.size(); ++i) unknowns.push_back(b.swing_chain[i]);
+    for (const auto* chain : {&b.stance_chain, &b.swing_chain}) {
+      for (std::size_t i = chain->size() > 3 ? chain->size() - 3 : 0; i < chain->size(); ++i) {
+        unknowns.push_back((*chain)[i]);
+      }
+    }
   }
 
   // Solves in place; throws SolveError when it does not converge.

@@ -1,3 +1,4 @@
+// The gait problem as an Ipopt::TNLP: bounds, sparsity, values and Jacobians (ipopt_nlp.hpp).
 #include "hzdhlip/hzd/ipopt_nlp.hpp"
 
 #include <algorithm>

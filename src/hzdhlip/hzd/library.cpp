@@ -1,3 +1,4 @@
+// Generating a gait library over speeds, each gait warm-started from its neighbour (library.hpp).
 #include "hzdhlip/hzd/library.hpp"
 
 #include <algorithm>

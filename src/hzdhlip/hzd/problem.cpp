@@ -1,3 +1,4 @@
+// Assembling one speed's gait problem: variables, bounds, constraint and cost blocks (problem.hpp).
 #include "hzdhlip/hzd/problem.hpp"
 
 #include <algorithm>

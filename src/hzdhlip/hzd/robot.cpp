@@ -1,3 +1,4 @@
+// The biped as the optimiser sees it, built from a robot file and its MuJoCo model (robot.hpp).
 #include "hzdhlip/hzd/robot.hpp"
 
 #include <algorithm>
@@ -60,18 +61,11 @@ Biped loadBiped(const std::filesystem::path& robot_file, const std::filesystem::
   const dyn::Model& model = b.model;
   const std::string where = b.model_file.string();
 
-  // Floating base.
-  int free_joints = 0;
-  for (const auto& jm : model.joints) {
-    if (jm.free) {
-      b.base = jm.q_index;
-      ++free_joints;
-    }
+  // Floating base (dyn::Model allows at most one).
+  if (model.base < 0) {
+    throw InputError(where + ": the gait optimiser expects one free joint (the torso), found none");
   }
-  if (free_joints != 1) {
-    throw InputError(where + ": the gait optimiser expects exactly one free joint (the torso), found " +
-                     std::to_string(free_joints));
-  }
+  b.base = model.baseQ();
   std::set<int> base;
   for (int k = 0; k < 6; ++k) base.insert(b.base + k);
 
@@ -105,25 +99,46 @@ Biped loadBiped(const std::filesystem::path& robot_file, const std::filesystem::
     }
   }
 
-  // Outputs: the swing leg's first joint, then actuated coordinates in neither leg.
+  // Outputs (robot.hpp): the stance leg holds the COM height and the torso's roll and pitch
+  // (and, with a fourth joint, its yaw); the swing leg places the foot (and turns its first
+  // joint); then every actuated coordinate in neither leg.
   b.stance_chain = chainCoordinates(model, b.stance_foot, base);
   b.swing_chain = chainCoordinates(model, b.swing_foot, base);
   const auto& stance_chain = b.stance_chain;
   const auto& swing_chain = b.swing_chain;
   if (swing_chain.empty()) throw InputError(where + ": the swing foot site is not below any joint");
-  b.output_joints.push_back(swing_chain.front());
+  const std::size_t leg = stance_chain.size();
+  if (leg < 3 || leg > 4 || swing_chain.size() != leg) {
+    throw InputError(where + ": the gait optimiser takes legs of 3 or 4 joints each, the same on both sides; " +
+                     "the stance leg has " + std::to_string(leg) + ", the swing leg " +
+                     std::to_string(swing_chain.size()));
+  }
+  using Kind = OutputSpec::Kind;
+  b.output_specs = {{Kind::ComHeight, 0}, {Kind::TorsoAngle, 0}, {Kind::TorsoAngle, 1}};
+  if (leg == 4) b.output_specs.push_back({Kind::TorsoAngle, 2});
+  for (int k = 0; k < 3; ++k) b.output_specs.push_back({Kind::SwingFoot, k});
+  if (leg == 4) b.output_specs.push_back({Kind::Joint, swing_chain.front()});
   std::set<int> legs(stance_chain.begin(), stance_chain.end());
   legs.insert(swing_chain.begin(), swing_chain.end());
   for (int i = 0; i < model.n; ++i) {
     if (base.count(i) || legs.count(i)) continue;
-    if (model.actuation.row(i).cwiseAbs().maxCoeff() > 0) b.output_joints.push_back(i);
+    if (model.actuation.row(i).cwiseAbs().maxCoeff() > 0) b.output_specs.push_back({Kind::Joint, i});
   }
-  b.output_names = {"com_z", "torso_roll", "torso_pitch", "torso_yaw", "swing_x", "swing_y", "swing_z"};
-  for (int j : b.output_joints) b.output_names.push_back(model.coordinate_names[j]);
+  const char* torso[3] = {"torso_roll", "torso_pitch", "torso_yaw"};
+  const char* swing[3] = {"swing_x", "swing_y", "swing_z"};
+  for (const OutputSpec& o : b.output_specs) {
+    switch (o.kind) {
+      case Kind::ComHeight: b.output_names.emplace_back("com_z"); break;
+      case Kind::TorsoAngle: b.output_names.emplace_back(torso[o.index]); break;
+      case Kind::SwingFoot: b.output_names.emplace_back(swing[o.index]); break;
+      case Kind::Joint: b.output_names.push_back(model.coordinate_names[o.index]); break;
+    }
+  }
   if (b.outputs() != model.nu) {
-    throw InputError(where + ": the outputs (COM height, torso roll/pitch/yaw, 3-D swing foot, swing hip, " +
-                     "joints in neither leg) number " + std::to_string(b.outputs()) +
-                     ", expected as many as the actuators (" + std::to_string(model.nu) + ")");
+    throw InputError(where + ": the outputs (COM height, torso roll/pitch" + (leg == 4 ? "/yaw" : "") +
+                     ", 3-D swing foot" + (leg == 4 ? ", swing hip" : "") + ", joints in neither leg) number " +
+                     std::to_string(b.outputs()) + ", expected as many as the actuators (" +
+                     std::to_string(model.nu) + ")");
   }
   return b;
 }

@@ -11,6 +11,9 @@
 //                          then every actuated coordinate in neither leg (ADAM: the 6 arm
 //                          joints), in coordinate order [rad]
 // so that there are as many outputs as actuators (14 for ADAM; InputError otherwise).
+// That is for legs of four joints. A leg of three (abduction, hip, knee: no hip yaw) cannot
+// hold the torso's yaw nor turn the swing foot, so those two outputs are left out: com_z,
+// torso_roll, torso_pitch, swing_x/y/z, then the joints in neither leg.
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,6 +27,13 @@
 
 namespace hzdhlip::hzd {
 
+// What one output y_a[i] measures.
+struct OutputSpec {
+  enum class Kind { ComHeight, TorsoAngle, SwingFoot, Joint };
+  Kind kind;
+  int index;  // TorsoAngle: 0 roll, 1 pitch, 2 yaw; SwingFoot: 0 x, 1 y, 2 z; Joint: its coordinate
+};
+
 struct Biped {
   std::string name;                  // MuJoCo model name ("adam")
   std::filesystem::path model_file;
@@ -33,8 +43,8 @@ struct Biped {
   dyn::Frame stance_foot, swing_foot;  // left, right foot sites
   int base = 0;                      // q index of the floating base's x (then y z roll pitch yaw)
   std::vector<int> stance_chain, swing_chain;  // leg coordinates, torso to foot
-  std::vector<int> output_joints;    // coordinates of the further outputs
-  std::vector<std::string> output_names;  // all outputs, in order (size nu)
+  std::vector<OutputSpec> output_specs;   // all outputs, in order (size nu)
+  std::vector<std::string> output_names;  //   and their names
   Eigen::VectorXd q_lower, q_upper;  // joint limits (n); the base's entries are ±inf
   Eigen::VectorXd standing;          // standing posture (n)
   // The shins (the capsule geoms of the feet's bodies besides the foot's contact geom): the
@@ -70,17 +80,26 @@ void actualOutputs(const Biped& b, const dyn::Data<S>& d, const Q& q, const QD& 
   const dyn::Vec3<S> cd = dyn::comVelocity(b.model, d);
   const dyn::Vec3<S> psw = dyn::framePosition(d, b.swing_foot) - pst;
   const dyn::Vec3<S> vsw = dyn::frameVelocity(d, b.swing_foot) - vst;
-  y[0] = c[2] - pst[2];
-  yd[0] = cd[2] - vst[2];
-  for (int i = 0; i < 3; ++i) {
-    y[1 + i] = S(q[b.base + 3 + i]);
-    yd[1 + i] = S(qd[b.base + 3 + i]);
-    y[4 + i] = psw[i];
-    yd[4 + i] = vsw[i];
-  }
-  for (size_t j = 0; j < b.output_joints.size(); ++j) {
-    y[7 + j] = S(q[b.output_joints[j]]);
-    yd[7 + j] = S(qd[b.output_joints[j]]);
+  for (int i = 0; i < m; ++i) {
+    const int k = b.output_specs[i].index;
+    switch (b.output_specs[i].kind) {
+      case OutputSpec::Kind::ComHeight:
+        y[i] = c[2] - pst[2];
+        yd[i] = cd[2] - vst[2];
+        break;
+      case OutputSpec::Kind::TorsoAngle:
+        y[i] = S(q[b.base + 3 + k]);
+        yd[i] = S(qd[b.base + 3 + k]);
+        break;
+      case OutputSpec::Kind::SwingFoot:
+        y[i] = psw[k];
+        yd[i] = vsw[k];
+        break;
+      case OutputSpec::Kind::Joint:
+        y[i] = S(q[k]);
+        yd[i] = S(qd[k]);
+        break;
+    }
   }
 }
 
@@ -91,12 +110,15 @@ void actualOutputAccelerations(const Biped& b, const dyn::Data<S>& d, const QDD&
   ydd.resize(b.outputs());
   const dyn::Vec3<S> ast = dyn::frameAcceleration(d, b.stance_foot);
   const dyn::Vec3<S> asw = dyn::frameAcceleration(d, b.swing_foot) - ast;
-  ydd[0] = dyn::comAcceleration(b.model, d)[2] - ast[2];
-  for (int i = 0; i < 3; ++i) {
-    ydd[1 + i] = S(qdd[b.base + 3 + i]);
-    ydd[4 + i] = asw[i];
+  for (int i = 0; i < b.outputs(); ++i) {
+    const int k = b.output_specs[i].index;
+    switch (b.output_specs[i].kind) {
+      case OutputSpec::Kind::ComHeight: ydd[i] = dyn::comAcceleration(b.model, d)[2] - ast[2]; break;
+      case OutputSpec::Kind::TorsoAngle: ydd[i] = S(qdd[b.base + 3 + k]); break;
+      case OutputSpec::Kind::SwingFoot: ydd[i] = asw[k]; break;
+      case OutputSpec::Kind::Joint: ydd[i] = S(qdd[k]); break;
+    }
   }
-  for (size_t j = 0; j < b.output_joints.size(); ++j) ydd[7 + j] = S(qdd[b.output_joints[j]]);
 }
 
 }  // namespace hzdhlip::hzd

@@ -1,3 +1,4 @@
+// Solving one gait with IPOPT and turning the solution into a Gait (solver.hpp).
 #include "hzdhlip/hzd/solver.hpp"
 
 #include <IpIpoptApplication.hpp>

@@ -556,7 +556,7 @@ std::vector<Finding> checkRobot(const RobotCheckInput& in) {
   try {
     model = dyn::buildModel(in.mj);
   } catch (const InputError& e) {
-    if (!c.errorsIn("actuators")) {
+    if (!c.errorsIn("actuators") && !c.errorsIn("base")) {
       c.error("model", c.model_file, e.what(), "use free, hinge and slide joints and joint motors only (docs/robot-config.md)");
     }
     return c.out;
