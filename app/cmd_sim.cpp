@@ -8,7 +8,7 @@
 // Scenario keys: docs/scenario-format.md. --json prints one object on stdout: fell,
 // fall_reason, safe_stop, sim_time, steps, vx_rmse, vy_rmse, yaw_rate_rmse, distance, final_position,
 // max_foothold_height (the highest foot contact point of the run, world z),
-// pushes [{t, recovered, recovery_steps}], realtime_factor, control_us_mean, control_us_max,
+// pushes [{t, recovered, recovery_steps, peak_error_p, peak_error_v}], realtime_factor, control_us_mean, control_us_max,
 // estimator {position_rms, velocity_rms, orientation_rms} (with estimator: kalman),
 // and outputs {plots: [...], video, tiles, log} (null for an output not asked for).
 //
@@ -217,7 +217,11 @@ RunFn setupSim(CLI::App& sub) {
     j["max_foothold_height"] = r.max_foothold_height;
     j["pushes"] = nlohmann::json::array();
     for (const auto& p : r.pushes) {
-      j["pushes"].push_back({{"t", p.t}, {"recovered", p.recovered}, {"recovery_steps", p.recovery_steps}});
+      j["pushes"].push_back({{"t", p.t},
+                             {"recovered", p.recovered},
+                             {"recovery_steps", p.recovery_steps},
+                             {"peak_error_p", p.peak_error_p},
+                             {"peak_error_v", p.peak_error_v}});
     }
     j["realtime_factor"] = r.realtime_factor;
     j["control_us_mean"] = r.control_us_mean;

@@ -1,3 +1,4 @@
+// The options the controller-running subcommands share, and loading the setup they name (setup_options.hpp).
 #include "setup_options.hpp"
 
 #include "input_paths.hpp"

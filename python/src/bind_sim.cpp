@@ -36,6 +36,8 @@ py::dict metricsDict(const sim::SimResult& r) {
     e["t"] = p.t;
     e["recovered"] = p.recovered;
     e["recovery_steps"] = p.recovery_steps;
+    e["peak_error_p"] = p.peak_error_p;
+    e["peak_error_v"] = p.peak_error_v;
     pushes.append(e);
   }
   d["pushes"] = pushes;

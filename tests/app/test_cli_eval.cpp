@@ -2,8 +2,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
+#include "support/run_tool.hpp"
 #include "viz/viz_test_util.hpp"
+#include "support/files.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -23,7 +24,7 @@
 namespace hzdhlip {
 namespace {
 
-using test::runTool;
+using testing::runTool;
 
 TEST(CliEval, ShortSweepGivesATablePerCell) {
   const std::string dir = ::testing::TempDir();
@@ -112,12 +113,7 @@ seed: 7
 // ---------------------------------------------------------------------------------------
 // Per-run records, shards and merge, resume, figures, Slurm scripts.
 
-std::string readFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing::readAll;
 
 int countLines(const std::string& path) {
   std::ifstream f(path);
@@ -162,10 +158,10 @@ TEST(CliEval, ShardsMergeToTheTableOfOneProcess) {
   const auto merged = runTool("eval merge " + sweep + parts + " --out " + dir + "/merged.csv --json");
   ASSERT_EQ(merged.code, 0) << merged.err;
   EXPECT_EQ(nlohmann::json::parse(merged.out)["runs"], 8);
-  EXPECT_EQ(readFile(dir + "/merged.csv"), readFile(dir + "/whole.csv"));
+  EXPECT_EQ(readAll(dir + "/merged.csv"), readAll(dir + "/whole.csv"));
   // The one-process runs file merges to the same table.
   ASSERT_EQ(runTool("eval merge " + sweep + " " + dir + "/all.jsonl --out " + dir + "/all.csv").code, 0);
-  EXPECT_EQ(readFile(dir + "/all.csv"), readFile(dir + "/whole.csv"));
+  EXPECT_EQ(readAll(dir + "/all.csv"), readAll(dir + "/whole.csv"));
 
   // A shard left out is named; a shard given twice is a duplicate.
   const auto missing = runTool("eval merge " + sweep + " " + dir + "/part_0.jsonl " + dir + "/part_2.jsonl");
@@ -175,9 +171,9 @@ TEST(CliEval, ShardsMergeToTheTableOfOneProcess) {
   EXPECT_EQ(twice.code, 2);
   EXPECT_NE(twice.err.find("appears twice"), std::string::npos) << twice.err;
   // An existing runs file is not overwritten without --resume.
-  const std::string before = readFile(dir + "/part_0.jsonl");
+  const std::string before = readAll(dir + "/part_0.jsonl");
   EXPECT_EQ(runTool("eval " + sweep + " --shard 0/3 --runs-out " + dir + "/part_0.jsonl").code, 2);
-  EXPECT_EQ(readFile(dir + "/part_0.jsonl"), before);
+  EXPECT_EQ(readAll(dir + "/part_0.jsonl"), before);
 }
 
 TEST(CliEval, AKilledSweepResumesWithoutRerunningFinishedRuns) {
@@ -212,7 +208,7 @@ TEST(CliEval, AKilledSweepResumesWithoutRerunningFinishedRuns) {
   const int done = countLines(runs);
   ASSERT_GE(done, 2);
   ASSERT_LT(done, 8) << "the sweep finished before it was killed";
-  const std::string kept = readFile(runs);
+  const std::string kept = readAll(runs);
 
   const auto r = runTool("eval " + sweep + " --jobs 2 --runs-out " + runs + " --resume --json --out " + dir +
                          "/resumed.csv");
@@ -220,8 +216,8 @@ TEST(CliEval, AKilledSweepResumesWithoutRerunningFinishedRuns) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["ran"], 8 - done);  // only the runs not in the file
   EXPECT_EQ(countLines(runs), 8);
-  EXPECT_EQ(readFile(runs).rfind(kept, 0), 0u) << "the finished runs' lines changed";
-  EXPECT_EQ(readFile(dir + "/resumed.csv"), readFile(dir + "/reference.csv"));
+  EXPECT_EQ(readAll(runs).rfind(kept, 0), 0u) << "the finished runs' lines changed";
+  EXPECT_EQ(readAll(dir + "/resumed.csv"), readAll(dir + "/reference.csv"));
   // Resuming a complete file runs nothing.
   const auto again = runTool("eval " + sweep + " --runs-out " + runs + " --resume --json");
   ASSERT_EQ(again.code, 0) << again.err;
@@ -298,7 +294,7 @@ TEST(CliEval, PlotsDrawTheTable) {
   EXPECT_EQ(success, 4);
   // eval merge draws the same figures from the runs file.
   ASSERT_EQ(runTool("eval merge " + sweep + " " + dir + "/runs.jsonl --plots " + dir + "/merged_plots").code, 0);
-  EXPECT_EQ(readFile(dir + "/merged_plots/success_map.csv"), readFile(dir + "/plots/success_map.csv"));
+  EXPECT_EQ(readAll(dir + "/merged_plots/success_map.csv"), readAll(dir + "/plots/success_map.csv"));
 }
 
 TEST(CliEval, SlurmWritesAJobArrayAndAMergeJob) {
@@ -311,14 +307,14 @@ TEST(CliEval, SlurmWritesAJobArrayAndAMergeJob) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["shards"], 3);
   EXPECT_TRUE(j["jobs"].empty());  // not submitted without --submit
-  const std::string array = readFile(dir + "/jobs/sweep.sbatch");
+  const std::string array = readAll(dir + "/jobs/sweep.sbatch");
   EXPECT_NE(array.find("#SBATCH --array=0-2"), std::string::npos) << array;
   EXPECT_NE(array.find("#SBATCH --partition=short"), std::string::npos) << array;
   EXPECT_NE(array.find("--shard \"$SLURM_ARRAY_TASK_ID/3\""), std::string::npos) << array;
   EXPECT_NE(array.find("--resume"), std::string::npos) << array;
-  const std::string merge = readFile(dir + "/jobs/merge.sbatch");
+  const std::string merge = readAll(dir + "/jobs/merge.sbatch");
   EXPECT_NE(merge.find(" eval merge "), std::string::npos) << merge;
-  EXPECT_NE(readFile(dir + "/jobs/submit.sh").find("--dependency=afterok:$job0"), std::string::npos);
+  EXPECT_NE(readAll(dir + "/jobs/submit.sh").find("--dependency=afterok:$job0"), std::string::npos);
   // More shards than runs: one run per shard.
   const auto big = runTool("eval " + sweep + " --slurm " + dir + "/jobs2 --array-size 50 --json");
   ASSERT_EQ(big.code, 0) << big.err;

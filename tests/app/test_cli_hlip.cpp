@@ -4,14 +4,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli_run.hpp"
+#include "support/run_tool.hpp"
 #include "hzdhlip/hlip/hlip.hpp"
 
 namespace hzdhlip {
 namespace {
 
-using test::CliResult;
-using test::runTool;
+using testing::CliResult;
+using testing::runTool;
 
 void expectState(const nlohmann::json& j, const HlipOrbitState& s) {
   EXPECT_DOUBLE_EQ(j.at("p").get<double>(), s.p);

@@ -18,8 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "cli_run.hpp"
+#include "support/run_tool.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/files.hpp"
 
 namespace hzdhlip {
 namespace {
@@ -43,12 +44,7 @@ std::string substitute(std::string s, const std::string& dir) {
   return s;
 }
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::readAll;
 
 std::string repeatAxes(int n) {
   std::string s = "scenario: {duration: 1}\naxes:\n";
@@ -197,7 +193,7 @@ void runProbe(const Probe& p) {
   }
 
   const std::string env = "cd '" + dir.string() + "' && " + (p.env.empty() ? "" : "env " + substitute(p.env, dir.string()));
-  const auto r = test::runTool(substitute(p.args, dir.string()), env);
+  const auto r = testing::runTool(substitute(p.args, dir.string()), env);
   SCOPED_TRACE(p.name + ": hzdhlip " + p.args + "\nstderr: " + r.err);
 
   EXPECT_EQ(r.code, p.code);

@@ -7,21 +7,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli_run.hpp"
+#include "support/run_tool.hpp"
 #include "hzdhlip/gait/gait.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/files.hpp"
 
 namespace hzdhlip {
 namespace {
 namespace fs = std::filesystem;
-using test::runTool;
+using testing::runTool;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing::readAll;
 
 fs::path scratchDir(const std::string& name) {
   const fs::path d = fs::path(::testing::TempDir()) / name;
@@ -58,7 +54,7 @@ TEST(CliLibraryMerge, TheTwoBranchesOfALibraryJoinToIt) {
     EXPECT_EQ((merged.gaits[i].q - full.gaits[i].q).cwiseAbs().sum(), 0.0) << "gait " << i;
   }
   saveGaitLibrary(full, dir / "full.yaml");
-  EXPECT_EQ(readFile(dir / "merged.yaml"), readFile(dir / "full.yaml"));
+  EXPECT_EQ(readAll(dir / "merged.yaml"), readAll(dir / "full.yaml"));
 }
 
 TEST(CliLibraryMerge, IncompatibleInputsLeaveTheOutputAsItWas) {
@@ -75,7 +71,7 @@ TEST(CliLibraryMerge, IncompatibleInputsLeaveTheOutputAsItWas) {
                          (dir / "out.yaml").string());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("do not form one library"), std::string::npos) << r.err;
-  EXPECT_EQ(readFile(dir / "out.yaml"), "precious\n");
+  EXPECT_EQ(readAll(dir / "out.yaml"), "precious\n");
   EXPECT_EQ(runTool("library merge " + (dir / "missing.yaml").string() + " --out " + (dir / "x.yaml").string()).code, 2);
 }
 
@@ -86,16 +82,16 @@ TEST(CliLibrarySlurm, BranchesRunFromTheSeedGaitAndMerge) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["branches"], (std::vector<std::string>{"0.1:0.1:0.3", "-0.2:0.1:-0.1"}));
-  const std::string seed = readFile(dir / "jobs" / "seed.sbatch");
+  const std::string seed = readAll(dir / "jobs" / "seed.sbatch");
   EXPECT_NE(seed.find(" library --vx 0 "), std::string::npos) << seed;
-  const std::string branches = readFile(dir / "jobs" / "branches.sbatch");
+  const std::string branches = readAll(dir / "jobs" / "branches.sbatch");
   EXPECT_NE(branches.find("#SBATCH --array=0-1"), std::string::npos) << branches;
   EXPECT_NE(branches.find("--vx 0.1:0.1:0.3 --init '" + (dir / "jobs" / "parts" / "seed.yaml").string() + "'"),
             std::string::npos)
       << branches;
-  const std::string merge = readFile(dir / "jobs" / "merge.sbatch");
+  const std::string merge = readAll(dir / "jobs" / "merge.sbatch");
   EXPECT_NE(merge.find(" library merge "), std::string::npos) << merge;
-  const std::string submit = readFile(dir / "jobs" / "submit.sh");
+  const std::string submit = readAll(dir / "jobs" / "submit.sh");
   EXPECT_NE(submit.find("--dependency=afterok:$job1 '" + (dir / "jobs" / "merge.sbatch").string() + "'"),
             std::string::npos)
       << submit;

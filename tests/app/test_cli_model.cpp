@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
+#include "support/run_tool.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -11,7 +11,7 @@
 namespace hzdhlip {
 namespace {
 
-using test::runTool;
+using testing::runTool;
 
 TEST(CliModel, JsonSummaryOfTheBundledModel) {
   const auto r = runTool("model --json");

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "../viz/viz_test_util.hpp"
-#include "cli_run.hpp"
+#include "support/run_tool.hpp"
 
 namespace hzdhlip::app {
 namespace {
@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 namespace vt = hzdhlip::viz::test;
 using vt::ScratchDir;
 
-using RunResult = hzdhlip::test::CliResult;
-using hzdhlip::test::runTool;
+using RunResult = hzdhlip::testing::CliResult;
+using hzdhlip::testing::runTool;
 
 fs::path writeScenario(const ScratchDir& dir, const std::string& yaml) {
   const fs::path f = dir / "scenario.yaml";

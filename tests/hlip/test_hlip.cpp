@@ -12,6 +12,7 @@
 
 #include "hzdhlip/hlip/hlip.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip {
 
@@ -73,13 +74,7 @@ TEST(Hlip, ValidationRejectsNonPhysicalParameters) {
   }
   EXPECT_NO_THROW(kNoDsp.validate());
   EXPECT_NO_THROW(kDsp.validate());
-  try {
-    HlipParams{-1, 0.3}.validate();
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("z0"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([] { HlipParams{-1, 0.3}.validate(); }, {"z0", "-1"});
 }
 
 // Closed-form flow against RK4 of p'' = λ² p, forwards, and backwards as the inverse.

@@ -9,7 +9,7 @@
 #include "hzdhlip/model/robot_check.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
-#include "model/robot_variants.hpp"
+#include "support/robot_variants.hpp"
 
 namespace hzdhlip {
 namespace {

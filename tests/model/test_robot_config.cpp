@@ -8,6 +8,7 @@
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip {
 namespace {
@@ -53,13 +54,7 @@ TEST(RobotConfig, ErrorsNameFileAndKey) {
   const std::string path = ::testing::TempDir() + "/bad_robot.yaml";
   auto expectError = [&](const std::string& text, const std::string& needle) {
     std::ofstream(path) << text;
-    try {
-      loadRobotConfig(path);
-      FAIL() << "expected InputError for: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { loadRobotConfig(path); }, {needle, path}, text);
   };
   expectError("model: a.xml\nfeet: {left: {site: a, geom: b}, right: {site: c, geom: d}}\nbogus: 1\n", "unknown key 'bogus'");
   expectError("feet: {}\n", "missing key 'model'");

@@ -1,3 +1,4 @@
+// The model perturbations (perturb.hpp): mass, friction and torque scaling, errors naming the key, actuator delay.
 #include <gtest/gtest.h>
 
 #include "hzdhlip/model/mujoco_model.hpp"

@@ -105,15 +105,11 @@ TEST(ConfigSchema, HostileScenarioValuesAreRefusedNamingTheKey) {
 }
 
 TEST(ConfigSchema, MessagesAreOneLineWithTheValue) {
-  try {
-    sim::parseScenario("duration: 1\nsensors: {imu_rate: 1e9}\n", "s.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-    EXPECT_NE(m.find("1e9"), std::string::npos) << m;
-    EXPECT_NE(m.find("10000"), std::string::npos) << m;  // the bound
-  }
+  const std::string m =
+      testing::inputErrorOf([] { sim::parseScenario("duration: 1\nsensors: {imu_rate: 1e9}\n", "s.yaml"); });
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  EXPECT_NE(m.find("1e9"), std::string::npos) << m;
+  EXPECT_NE(m.find("10000"), std::string::npos) << m;  // the bound
 }
 
 TEST(ConfigSchema, ADirectoryIsNotAnEmptyScenario) {

@@ -13,14 +13,12 @@
 #include "hzdhlip/sim/closed_loop.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
+#include "support/sim_support.hpp"
 
 namespace hzdhlip::sim {
 namespace {
 
-const SimSetup& setup() {
-  static const SimSetup s = loadSimSetup({}, {}, {}, {});
-  return s;
-}
+const SimSetup& setup() { return testing::bundledSetup(); }
 
 // COM position, COM velocity and L / (m H) about the stance foot, heading frame, per plane.
 struct PlaneState {

@@ -9,14 +9,12 @@
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/sim_support.hpp"
 
 namespace hzdhlip::sim {
 namespace {
 
-const SimSetup& setup() {
-  static const SimSetup s = loadSimSetup({}, {}, {}, {});
-  return s;
-}
+const SimSetup& setup() { return testing::bundledSetup(); }
 
 TEST(SimRobustness, KalmanEstimatorForwardWalking) {
   const Scenario sc = parseScenario(R"(
@@ -58,16 +56,19 @@ pushes: [{t: 1.0, force: [0, 400, 0], duration: 0.3}]
   EXPECT_FALSE(shove.fall_reason.empty());
 }
 
+// Four 2 cm steps up, blind, at 0.2 m/s: the steps span x = 0.6 .. 2.2 m and the landing at
+// 0.08 m follows. The robot must end on the landing (torso beyond x = 2.3 m) having stood on
+// it (a foothold within 5 mm of 0.08 m: the top can only be reached by climbing all four).
 TEST(SimRobustness, CrossesStepsBlind) {
   const Scenario sc = parseScenario(R"(
-duration: 12.0
+duration: 16.0
 command: [[0, 0, 0, 0], [2.0, 0.2, 0, 0]]
 terrain: {type: steps, height: 0.02, depth: 0.4, count: 4, start: 0.6}
 )", "steps");
   const SimResult r = simulate(setup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;
-  // The steps span x = 0.6 .. 2.2 m; the landing follows.
-  EXPECT_GT(r.distance, 1.7);
+  EXPECT_GT(r.final_position.x(), 2.3) << "on the landing";
+  EXPECT_GT(r.max_foothold_height, 0.08 - 0.005) << "stood on the top";
 }
 
 // The controller issue's flat-ground push target with the estimator in the loop: the bundled
@@ -76,9 +77,11 @@ terrain: {type: steps, height: 0.02, depth: 0.4, count: 4, start: 0.6}
 TEST(SimRobustness, BundledLateralPushWithTheKalmanEstimatorWithinFourSteps) {
   YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "push_lateral.yaml").string());
   y["estimator"] = "kalman";
-  const SimResult r = simulate(setup(), parseScenario(YAML::Dump(y), "push_lateral_kalman"));
+  const Scenario sc = parseScenario(YAML::Dump(y), "push_lateral_kalman");
+  const SimResult r = simulate(setup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;
   ASSERT_EQ(r.pushes.size(), 1u);
+  testing::expectPushReachedTheRobot(r.pushes[0], sc);
   EXPECT_TRUE(r.pushes[0].recovered);
   EXPECT_LE(r.pushes[0].recovery_steps, 4);
   EXPECT_GT(r.est_position_rms, 0.0);
@@ -109,6 +112,10 @@ command: [[0, 0, 0, 0], [2.0, 0.3, 0, 0]]
 mismatch: {mass_scale: )") + scale + "}\n", std::string("mass_") + scale);
     const SimResult r = simulate(setup(), sc);
     EXPECT_FALSE(r.fell) << "mass scale " << scale << ": " << r.fall_reason;
+    // It still walks as commanded: the forward RMS error below the issue's 0.05 m/s, and the
+    // torso ahead by the command's 2.1 m (0.3 m on the ramp, 6 s at 0.3 m/s) within 10 %.
+    EXPECT_LT(r.vx_rmse, 0.05) << "mass scale " << scale;
+    EXPECT_NEAR(r.final_position.x(), 2.1, 0.21) << "mass scale " << scale;
   }
 }
 

@@ -7,17 +7,13 @@
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip::sim {
 namespace {
 
 std::string errorOf(const std::string& yaml) {
-  try {
-    parseScenario(yaml, "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::inputErrorOf([&] { parseScenario(yaml, "s.yaml"); }, yaml);
 }
 
 TEST(SimScenario, ParsesTheIssueExample) {

@@ -5,14 +5,13 @@
 #include "hzdhlip/sim/scene_setup.hpp"
 #include "hzdhlip/terrain/terrain.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/sim_support.hpp"
+#include "support/expect_input_error.hpp"
 
 namespace hzdhlip::sim {
 namespace {
 
-const SimSetup& setup() {
-  static const SimSetup s = loadSimSetup({}, {}, {}, {});
-  return s;
-}
+const SimSetup& setup() { return testing::bundledSetup(); }
 
 TEST(SceneSetup, TerrainAndMismatch) {
   const Scenario flat = parseScenario("duration: 1\n", "flat.yaml");
@@ -56,12 +55,7 @@ TEST(SceneSetup, PushesActOverTheirIntervals) {
 
   const Scenario bad = parseScenario(
       "duration: 3\npushes:\n  - {t: 1.0, force: [0, 60, 0], duration: 0.1, body: nobody}\n", "bad.yaml");
-  try {
-    ScenarioPushes p(m, bad, torso);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("pushes[0].body"), std::string::npos) << e.what();
-  }
+  testing::expectInputErrorNaming([&] { ScenarioPushes p(m, bad, torso); }, "pushes[0].body");
 }
 
 }  // namespace

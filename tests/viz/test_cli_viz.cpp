@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "../app/cli_run.hpp"
+#include "support/run_tool.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/terrain/terrain.hpp"
 #include "viz_test_util.hpp"
@@ -14,8 +14,8 @@ namespace {
 
 using test::ScratchDir;
 
-using RunResult = hzdhlip::test::CliResult;
-using hzdhlip::test::runTool;
+using RunResult = hzdhlip::testing::CliResult;
+using hzdhlip::testing::runTool;
 
 TEST(VizCli, PlotGaitWritesFiguresAndListsThem) {
   ScratchDir dir;

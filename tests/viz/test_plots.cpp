@@ -256,23 +256,13 @@ TEST(VizPlots, FailedPlotLeavesExistingFileUntouched) {
   EXPECT_THROW(plotVelocityTracking(file, "t", w.t, short_cmd, w.v, 0.25), InputError);
   {
     ScopedEnv env("HZDHLIP_GNUPLOT", "/bin/false");
-    try {
-      plotVelocityTracking(file, "t", w.t, w.cmd, w.v, 0.25);
-      ADD_FAILURE() << "expected an error from a failing gnuplot";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("gnuplot failed"), std::string::npos) << e.what();
-    }
+    testing::expectInputErrorNaming([&] { plotVelocityTracking(file, "t", w.t, w.cmd, w.v, 0.25); }, "gnuplot failed",
+                                    "a failing gnuplot");
   }
   {
     ScopedEnv env("HZDHLIP_GNUPLOT", "no-such-gnuplot-program");
-    try {
-      plotVelocityTracking(file, "t", w.t, w.cmd, w.v, 0.25);
-      ADD_FAILURE() << "expected an error for a missing gnuplot";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("not found on PATH (install gnuplot-nox"),
-                std::string::npos)
-          << e.what();
-    }
+    testing::expectInputErrorNaming([&] { plotVelocityTracking(file, "t", w.t, w.cmd, w.v, 0.25); },
+                                    "not found on PATH (install gnuplot-nox", "a missing gnuplot");
   }
   // gnuplot itself failing on the data: all samples undefined.
   std::vector<double> nans(w.t.size(), std::nan(""));

@@ -18,30 +18,14 @@
 #include <vector>
 
 #include "hzdhlip/gait/gait.hpp"
+#include "support/files.hpp"
 
 namespace hzdhlip::viz::test {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system's temporary directory, removed at the end unless
-// HZDHLIP_TEST_KEEP is set (then its path is printed, to look at the figures).
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::string tmpl = (fs::temp_directory_path() / "hzdhlip-viz-test-XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) std::abort();
-    path = tmpl;
-  }
-  ~ScratchDir() {
-    if (const char* keep = std::getenv("HZDHLIP_TEST_KEEP"); keep && *keep) {
-      std::fprintf(stderr, "kept %s\n", path.c_str());
-      return;
-    }
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path / name; }
-};
+using hzdhlip::testing::ScratchDir;
+using hzdhlip::testing::readAll;
 
 // The X server this test process started (killed at exit), if any.
 struct XvfbProcess {
@@ -163,11 +147,6 @@ inline nlohmann::json probeVideo(const fs::path& file) {
   } catch (...) {
     return {};
   }
-}
-
-inline std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // A gait in the file format with ADAM's sizes (6 base + 14 joint coordinates, 14 motors),

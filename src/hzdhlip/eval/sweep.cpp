@@ -1,3 +1,4 @@
+// Reading a sweep file and expanding its axes into the runs of its cells (sweep.hpp).
 #include "hzdhlip/eval/sweep.hpp"
 
 #include <poll.h>

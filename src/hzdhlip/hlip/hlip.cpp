@@ -1,3 +1,4 @@
+// The H-LIP's closed forms: step-to-step dynamics, orbits, the deadbeat and LQR gains (hlip.hpp).
 #include "hzdhlip/hlip/hlip.hpp"
 
 #include <Eigen/Eigenvalues>

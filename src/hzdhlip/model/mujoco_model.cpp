@@ -1,3 +1,4 @@
+// Loading MuJoCo models from files and strings, with errors that name the file (mujoco_model.hpp).
 #include "hzdhlip/model/mujoco_model.hpp"
 
 #include <array>

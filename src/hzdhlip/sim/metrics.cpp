@@ -79,10 +79,13 @@ void RunMetrics::pushRecovery(const ClosedLoop& loop) {
   ++push_steps_;
   const Eigen::Vector2d ep = (st.impact_p - st.impact_nominal_p).cwiseAbs();
   const Eigen::Vector2d ev = (st.impact_v - st.impact_nominal_v).cwiseAbs();
+  PushResult& push = pushes_[push_active_];
+  push.peak_error_p = std::max(push.peak_error_p, ep.maxCoeff());
+  push.peak_error_v = std::max(push.peak_error_v, ev.maxCoeff());
   const bool good = ep.maxCoeff() < sc_.push_recovery_p && ev.maxCoeff() < sc_.push_recovery_v;
   if (good && prev_good_) {
-    pushes_[push_active_].recovered = true;
-    pushes_[push_active_].recovery_steps = push_steps_ - 1;
+    push.recovered = true;
+    push.recovery_steps = push_steps_ - 1;
   }
   prev_good_ = good;
 }

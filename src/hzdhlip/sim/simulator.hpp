@@ -44,6 +44,9 @@ struct PushResult {
   double t = 0;
   bool recovered = false;
   int recovery_steps = -1;  // -1 when not recovered
+  // The largest pre-impact H-LIP error over the touchdowns from the push until it was
+  // recovered (both planes) [m], [m/s]: how far the push threw the robot off its orbit.
+  double peak_error_p = 0, peak_error_v = 0;
 };
 
 struct SimResult {

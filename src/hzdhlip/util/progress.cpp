@@ -1,3 +1,4 @@
+// The stderr progress bar, redrawn in place on a terminal only (progress.hpp).
 #include "hzdhlip/util/progress.hpp"
 
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// The gnuplot figures: data files, scripts and atomic PNG writes (plots.hpp).
 #include "hzdhlip/viz/plots.hpp"
 
 #include <algorithm>

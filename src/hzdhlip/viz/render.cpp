@@ -1,3 +1,4 @@
+// Offscreen MuJoCo rendering: frames, videos through ffmpeg, snapshot strips (render.hpp).
 #include "hzdhlip/viz/render.hpp"
 
 #define GLFW_INCLUDE_NONE

@@ -1,3 +1,4 @@
+// Finding and running gnuplot, ffmpeg and ffprobe as child processes (tools.hpp).
 #include "hzdhlip/viz/tools.hpp"
 
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-// Robots for the robot check's tests: the bundled ADAM (adam.xml, scene.xml, robot.yaml) or
+// Robots for the robot check's and the gait optimiser's tests: the bundled ADAM (adam.xml, scene.xml, robot.yaml) or
 // a fixture, with targeted edits, written to a temporary directory of their own.
 //
 //   const auto v = test::adamVariant("no_torso", {}, {{"torso_body: torso", "torso_body: chest"}});
@@ -24,14 +24,6 @@
 namespace hzdhlip::test {
 
 using Edits = std::vector<std::pair<std::string, std::string>>;
-
-inline std::string readText(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  if (!f) throw std::runtime_error("cannot read " + p.string());
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 inline std::string edited(std::string text, const Edits& edits, const std::string& what) {
   for (const auto& [pattern, replacement] : edits) {
@@ -64,9 +56,9 @@ inline RobotVariant adamVariant(const std::string& name, const Edits& model, con
   const std::string data = (dataDir() / "").string();
   Edits robot_all = {{"\\.\\./\\.\\./", data}};
   robot_all.insert(robot_all.end(), robot.begin(), robot.end());
-  std::ofstream(v.dir / "adam.xml") << (model.empty() ? readText(src / "adam.xml") : edited(readText(src / "adam.xml"), model, name));
-  std::ofstream(v.robot()) << edited(readText(src / "robot.yaml"), robot_all, name);
-  std::ofstream(v.scene()) << (scene.empty() ? readText(src / "scene.xml") : edited(readText(src / "scene.xml"), scene, name));
+  std::ofstream(v.dir / "adam.xml") << (model.empty() ? readTextFile(src / "adam.xml") : edited(readTextFile(src / "adam.xml"), model, name));
+  std::ofstream(v.robot()) << edited(readTextFile(src / "robot.yaml"), robot_all, name);
+  std::ofstream(v.scene()) << (scene.empty() ? readTextFile(src / "scene.xml") : edited(readTextFile(src / "scene.xml"), scene, name));
   return v;
 }
 
@@ -98,7 +90,7 @@ inline RobotVariant planarAdam() {
 // (tests/fixtures/biped3_LR.xml); `model` edits it (e.g. to names the mirror can describe).
 inline RobotVariant biped3(const std::string& name, const Edits& model = {}, const std::string& mirror = "") {
   RobotVariant v{variantDir(name)};
-  const std::string xml = readText(std::filesystem::path(HZDHLIP_TEST_FIXTURES) / "biped3_LR.xml");
+  const std::string xml = readTextFile(std::filesystem::path(HZDHLIP_TEST_FIXTURES) / "biped3_LR.xml");
   std::ofstream(v.scene()) << (model.empty() ? xml : edited(xml, model, name));
   std::ofstream(v.robot()) << "model: scene.xml\ntorso_body: base\n"
                               "feet:\n  left: {site: foot_L, geom: foot_L}\n  right: {site: foot_R, geom: foot_R}\n"

@@ -1,7 +1,7 @@
 // Running the built `hzdhlip` tool from a test (its path is the compile definition HZDHLIP_CLI).
 //
-//   const auto r = test::runTool("sim s.yaml --json");          // r.code, r.out, r.err
-//   const auto n = test::runTool("view", "env -u DISPLAY");     // under a changed environment
+//   const auto r = testing::runTool("sim s.yaml --json");       // r.code, r.out, r.err
+//   const auto n = testing::runTool("view", "env -u DISPLAY");  // under a changed environment
 #pragma once
 
 #include <stdlib.h>
@@ -13,7 +13,7 @@
 #include <filesystem>
 #include <string>
 
-namespace hzdhlip::test {
+namespace hzdhlip::testing {
 
 struct CliResult {
   int code = -1;    // exit code (-1: did not exit normally)
@@ -45,4 +45,4 @@ inline CliResult runTool(const std::string& args, const std::string& env_prefix 
   return r;
 }
 
-}  // namespace hzdhlip::test
+}  // namespace hzdhlip::testing
