@@ -159,7 +159,9 @@ TEST(VizSimFigures, TerrainTypeFromTheScenarioFile) {
   EXPECT_EQ(type("duration: 1\n"), "flat");
   EXPECT_EQ(type("duration: 1\nterrain: {type: flat}\n"), "flat");
   EXPECT_EQ(type("duration: 1\nterrain: {type: slope, angle: 0.05}\n"), "slope");
-  EXPECT_EQ(type("duration: 1\nterrain: steps\n"), "steps");
+  EXPECT_EQ(type("duration: 1\nterrain: {type: steps}\n"), "steps");
+  // Read as every scenario is: a plain string is not a terrain mapping, and the error names the key.
+  testing::expectInputErrorNaming([&] { type("duration: 1\nterrain: steps\n"); }, "key 'terrain'");
   EXPECT_THROW(type("duration: [1\n"), InputError);
   EXPECT_THROW(scenarioTerrainType(out / "missing.yaml"), InputError);
 }

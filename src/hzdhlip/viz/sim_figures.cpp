@@ -3,7 +3,6 @@
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +14,7 @@
 #include <set>
 
 #include "hzdhlip/sim/log_reader.hpp"
+#include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::viz {
@@ -99,25 +99,7 @@ std::vector<PushWindow> pushWindows(const SimLog& log) {
   return out;
 }
 
-std::string scenarioTerrainType(const fs::path& scenario_yaml) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(scenario_yaml.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(scenario_yaml.string() + ": cannot open the scenario");
-  } catch (const YAML::Exception& e) {
-    throw InputError(scenario_yaml.string() + ": " + e.what());
-  }
-  if (!root.IsMap() || !root["terrain"]) return "flat";
-  const YAML::Node terrain = root["terrain"];
-  try {
-    if (terrain.IsScalar()) return terrain.as<std::string>();
-    if (terrain.IsMap() && terrain["type"]) return terrain["type"].as<std::string>();
-  } catch (const YAML::Exception& e) {
-    throw InputError(scenario_yaml.string() + ": key 'terrain.type': " + e.what());
-  }
-  return "flat";
-}
+std::string scenarioTerrainType(const fs::path& scenario_yaml) { return sim::loadScenario(scenario_yaml).terrain; }
 
 std::vector<fs::path> writeSimFigures(const fs::path& dir, const fs::path& csv, const GaitLibrary& library,
                                       const fs::path& scenario_yaml, const SimFigureOptions& options,

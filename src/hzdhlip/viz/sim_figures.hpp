@@ -53,9 +53,9 @@ Touchdowns touchdowns(const SimLog& log);
 // control tick after its last tick.
 std::vector<PushWindow> pushWindows(const SimLog& log);
 
-// The scenario's terrain.type ("flat" when the file has no terrain key), read with yaml-cpp
-// directly (not through sim::Scenario). `terrain` may be a mapping {type: ...} or a plain
-// string. Throws InputError naming the file for a missing file or a YAML error.
+// The scenario's terrain.type ("flat" when the file has no terrain key), read as every
+// scenario is (sim::loadScenario). Throws InputError naming the file for a missing or
+// invalid scenario.
 std::string scenarioTerrainType(const std::filesystem::path& scenario_yaml);
 
 struct SimFigureOptions {
