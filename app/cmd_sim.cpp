@@ -9,7 +9,7 @@
 // fall_reason, safe_stop, sim_time, steps, vx_rmse, vy_rmse, yaw_rate_rmse, distance, final_position,
 // max_foothold_height (the highest foot contact point of the run, world z),
 // pushes [{t, recovered, recovery_steps, peak_error_p, peak_error_v}], realtime_factor, control_us_mean, control_us_max,
-// estimator {position_rms, velocity_rms, orientation_rms} (with estimator: kalman),
+// estimator {position_rms, velocity_rms, orientation_rms, position_max} (with estimator: kalman),
 // and outputs {plots: [...], video, tiles, log} (null for an output not asked for).
 //
 // --plots DIR: the figures of viz::writeSimFigures (docs/guide.md), drawn from the run's
@@ -230,7 +230,8 @@ RunFn setupSim(CLI::App& sub) {
       // estimator: kalman — RMS errors of the estimate against the truth, from metrics_start.
       j["estimator"] = {{"position_rms", r.est_position_rms},
                         {"velocity_rms", r.est_velocity_rms},
-                        {"orientation_rms", r.est_orientation_rms}};
+                        {"orientation_rms", r.est_orientation_rms},
+                        {"position_max", r.est_position_max}};
     }
     nlohmann::json out;
     out["plots"] = plots_out;

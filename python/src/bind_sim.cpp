@@ -49,6 +49,7 @@ py::dict metricsDict(const sim::SimResult& r) {
     e["position_rms"] = r.est_position_rms;
     e["velocity_rms"] = r.est_velocity_rms;
     e["orientation_rms"] = r.est_orientation_rms;
+    e["position_max"] = r.est_position_max;
     d["estimator"] = e;
   }
   return d;

@@ -84,7 +84,8 @@ TEST(SimCommandTracking, TurningFollowsTheYawRate) {
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
   EXPECT_LT(run.result.yaw_rate_rmse, 0.3 * 0.5);
   EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::Yaw, 2.0), 0.15 * 2.5);
-  // In place: the COM stays within a step length (0.15 m) of where it started, in x and y.
+  // In place: the COM stays within a step length (0.15 m) of where it started, in x and y
+  // (measured 0.05 m, 0.035 m).
   EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.15);
   EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::Y, 2.0), 0.15);
 }
@@ -104,7 +105,7 @@ TEST(SimCommandTracking, SidewaysFollowsTheLateralVelocity) {
 
 // Forward 0.5 m/s, then backward 0.3 m/s, then stop (3.05 m ahead and 1.75 m back). The
 // forward RMS error must stay below the 0.05 m/s at 0.5 m/s (measured 0.044), and
-// the COM's x within 10 % of the 3.05 m of its integral (measured 0.11 m).
+// the COM's x within 10 % of the 3.05 m of its integral (measured 0.15 m).
 TEST(SimCommandTracking, VelocityTrackingFollowsTheForwardVelocity) {
   const LoggedRun run = runLogged("velocity_tracking");
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
@@ -116,7 +117,7 @@ TEST(SimCommandTracking, VelocityTrackingFollowsTheForwardVelocity) {
 // robot off its orbit (beyond the recovery thresholds) and is recovered within the paper's
 // 4 steps (measured 4); afterwards the robot walks in place again, within a step length
 // (0.15 m) plus the push's own displacement (6 N s on 14.6 kg: 0.41 m/s, stopped within
-// about two steps of 0.25 s: 0.2 m) of where it stood.
+// about two steps of 0.25 s: 0.2 m) of where it stood (measured 0.18 m).
 TEST(SimCommandTracking, SagittalPushRecoveredWithinFourSteps) {
   const LoggedRun run = runLogged("push_sagittal");
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;

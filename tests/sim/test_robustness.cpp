@@ -2,6 +2,8 @@
 // terrain crossing (blind), and model mismatch. Each run is short; the figures asserted are
 // the flat-ground targets and "no fall".
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -102,6 +104,35 @@ TEST(SimRobustness, BundledRoughTerrainWalkedWithTheDefaults) {
   EXPECT_GT(r.max_foothold_height, 0.02);
   EXPECT_LT(r.max_foothold_height, 0.11 + 0.005);
   EXPECT_GT(r.est_position_rms, 0.0) << "the estimator was in the loop";
+}
+
+// Sensor dropouts in the closed loop: walking at 0.3 m/s on the Kalman estimate, motion capture
+// lost for 1 s (t = 5 .. 6 s) and the IMU for 50 ms (t = 7 s). The robot walks on as
+// commanded (forward RMS error below the 0.05 m/s), the dropout shows in the
+// estimate's largest position error (above the run without dropouts: it did happen), and that
+// error stays within dead reckoning over the 1 s: the filter's velocity error times T plus
+// its tilt error's pull g θ T²/2, from the run without dropouts, three times (its RMS errors
+// against the errors at the dropout's start: the peak of a Gaussian error is about 3 RMS), on
+// top of that run's largest error. (Measured: 26.5 mm against a bound of 36 mm; 2.0 mm
+// without the dropouts.)
+TEST(SimRobustness, WalksThroughSensorDropoutsOnTheKalmanEstimate) {
+  auto run = [&](const std::string& dropouts) {
+    return simulate(setup(), parseScenario("duration: 10.0\ncommand: [[0, 0, 0, 0], [2.0, 0.3, 0, 0]]\n"
+                                           "estimator: kalman\nmetrics_start: 3.0\nsensors: {" +
+                                               dropouts + "}\n",
+                                           "dropouts"));
+  };
+  const SimResult clean = run("");
+  const SimResult r = run("mocap_dropouts: [[5.0, 6.0]], imu_dropouts: [[7.0, 7.05]]");
+  ASSERT_FALSE(clean.fell) << clean.fall_reason;
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  EXPECT_LT(r.vx_rmse, 0.05);
+  EXPECT_GT(r.est_position_max, clean.est_position_max) << "the dropouts did not reach the estimator";
+  const double T = 1.0;
+  const double dead_reckoning = clean.est_velocity_rms * T + 9.81 * clean.est_orientation_rms * T * T / 2;
+  EXPECT_LT(r.est_position_max, clean.est_position_max + 3 * dead_reckoning);
+  std::printf("  largest position error: %.4f m with the dropouts (bound %.4f), %.4f m without\n",
+              r.est_position_max, clean.est_position_max + 3 * dead_reckoning, clean.est_position_max);
 }
 
 TEST(SimRobustness, WalksWithTwentyPercentMassError) {

@@ -2,6 +2,7 @@
 // MuJoCo's truth fused by the StateEstimator, and the estimate's errors.
 #include "hzdhlip/estimation/sim_estimation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hzdhlip/estimation/sensor_config.hpp"
@@ -50,7 +51,9 @@ void SimulatedEstimation::step(const mjModel* m, const mjData* d, Eigen::VectorX
 
   if (d->time >= errors_from) {
     const Eskf& f = estimator_.filter();
-    se_p_ += (f.position() - p).squaredNorm();
+    const double ep = (f.position() - p).squaredNorm();
+    se_p_ += ep;
+    max_p_ = std::max(max_p_, std::sqrt(ep));
     se_v_ += (f.velocity() - v).squaredNorm();
     se_r_ += std::pow(logSO3(Eigen::Matrix3d(R.transpose() * f.orientation())).norm(), 2);
     ++n_;
@@ -64,6 +67,7 @@ EstimationErrors SimulatedEstimation::errors() const {
     e.position_rms = std::sqrt(se_p_ / n_);
     e.velocity_rms = std::sqrt(se_v_ / n_);
     e.orientation_rms = std::sqrt(se_r_ / n_);
+    e.position_max = max_p_;
   }
   return e;
 }

@@ -1,7 +1,8 @@
 // State estimation in the simulation loop (`estimator: kalman`): the true torso state is read
 // from MuJoCo, turned into IMU / motion-capture / encoder measurements (SensorSimulator) and
 // fused by the StateEstimator; the controller then sees the estimate instead of the truth.
-// Also accumulates the estimate's RMS errors (base position, velocity, orientation).
+// Also accumulates the estimate's RMS errors (base position, velocity, orientation) and its
+// largest position error.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -17,6 +18,7 @@ struct EstimationErrors {
   double position_rms = 0;     // [m]
   double velocity_rms = 0;     // [m/s]
   double orientation_rms = 0;  // [rad] (angle of R_trueᵀ R_est)
+  double position_max = 0;     // the largest position error [m] (e.g. at the end of a dropout)
   long samples = 0;
 };
 
@@ -43,7 +45,7 @@ class SimulatedEstimation {
   Eigen::VectorXd q_true_, qd_true_;
   Eigen::Vector3d v_prev_ = Eigen::Vector3d::Zero();
   double t_prev_ = 0;
-  double se_p_ = 0, se_v_ = 0, se_r_ = 0;
+  double se_p_ = 0, se_v_ = 0, se_r_ = 0, max_p_ = 0;
   long n_ = 0;
 };
 

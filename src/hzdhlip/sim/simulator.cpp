@@ -77,6 +77,7 @@ void finishResult(const ClosedLoop& loop, const mjData* d, double wall, double c
     r.est_position_rms = err.position_rms;
     r.est_velocity_rms = err.velocity_rms;
     r.est_orientation_rms = err.orientation_rms;
+    r.est_position_max = err.position_max;
     spdlog::debug("sim {}: estimate RMS errors: position {:.4f} m, velocity {:.4f} m/s, orientation {:.4f} rad",
                   loop.scenario().name, err.position_rms, err.velocity_rms, err.orientation_rms);
   }

@@ -64,6 +64,7 @@ struct SimResult {
   double control_us_mean = 0, control_us_max = 0;
   // With estimator: kalman, the estimate's RMS errors from metrics_start on (else < 0).
   double est_position_rms = -1, est_velocity_rms = -1, est_orientation_rms = -1;
+  double est_position_max = -1;  //   and its largest position error [m]
 };
 
 struct SimOptions {
