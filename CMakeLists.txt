@@ -143,6 +143,9 @@ if(HZDHLIP_BUILD_TESTS)
   list(FILTER HZDHLIP_TEST_SOURCES EXCLUDE REGEX "/tests/install/")
   add_executable(hzdhlip_tests ${HZDHLIP_TEST_SOURCES})
   target_link_libraries(hzdhlip_tests PRIVATE hzdhlip_lib GTest::gtest GTest::gtest_main)
+  # The tests' own code at -O1: it compiles in about half the time of -O3, and the code under
+  # test (the libraries, the tool) keeps the build type's optimisation.
+  target_compile_options(hzdhlip_tests PRIVATE -O1)
   target_include_directories(hzdhlip_tests PRIVATE tests)
   target_compile_definitions(hzdhlip_tests PRIVATE
     HZDHLIP_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures"
@@ -181,6 +184,20 @@ endif()
 
 if(HZDHLIP_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+
+# What the test command (scripts/test.sh) builds: the tests, the tool and examples they run,
+# and the Python module of the install test; not the benchmarks.
+if(HZDHLIP_BUILD_TESTS)
+  add_custom_target(hzdhlip_suite)
+  add_dependencies(hzdhlip_suite hzdhlip_tests hzdhlip)
+  foreach(example ${HZDHLIP_EXAMPLES})
+    get_filename_component(name ${example} NAME_WE)
+    add_dependencies(hzdhlip_suite ${name})
+  endforeach()
+  if(HZDHLIP_BUILD_PYTHON)
+    add_dependencies(hzdhlip_suite hzdhlip_python)
+  endif()
 endif()
 
 if(HZDHLIP_INSTALL)

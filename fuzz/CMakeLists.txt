@@ -29,10 +29,10 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
+find_package(glfw3 REQUIRED)
+
 # The library, compiled here with coverage instrumentation for libFuzzer.
-# (viz/ reads no file and needs OpenGL: left out.)
 file(GLOB_RECURSE HZDHLIP_SOURCES CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/src/hzdhlip/*.cpp)
-list(FILTER HZDHLIP_SOURCES EXCLUDE REGEX "/viz/")
 add_library(hzdhlip_fuzz_lib STATIC ${HZDHLIP_SOURCES})
 target_include_directories(hzdhlip_fuzz_lib PUBLIC ${HZDHLIP_ROOT}/src ${MUJOCO_INCLUDE_DIR})
 # The bundled data, found as the library finds it: relative to the (static) executable's
@@ -43,7 +43,7 @@ target_compile_definitions(hzdhlip_fuzz_lib PUBLIC HZDHLIP_DATA_DIR="${HZDHLIP_R
 target_compile_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(hzdhlip_fuzz_lib PUBLIC ${SANITIZE})
 target_link_libraries(hzdhlip_fuzz_lib PUBLIC ${MUJOCO_LIBRARY} Eigen3::Eigen yaml-cpp
-                      nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT CLI11::CLI11)
+                      nlohmann_json::nlohmann_json spdlog::spdlog PkgConfig::IPOPT CLI11::CLI11 glfw)
 
 # One executable per fuzz_*.cpp.
 file(GLOB FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
@@ -54,16 +54,32 @@ foreach(src ${FUZZ_TARGETS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The fast part of the unit tests on the same sanitized library (scripts/test_sanitize.sh),
-# so the readers, dynamics, controller, estimator, H-LIP, gait and NLP code run under ASan +
-# UBSan without a second sanitized build. Left out: the CLI and viz tests (they run the tool
-# and the renderer; the tool's readers are fuzzed above), the Slurm cluster test, and the
-# long closed-loop walks and IPOPT solves.
+# The command-line tool on the same sanitized library, for the CLI and viz tests; its
+# version header from the top-level project's version.
+file(STRINGS ${HZDHLIP_ROOT}/CMakeLists.txt version_line REGEX "^project\\(hzdhlip VERSION")
+string(REGEX MATCH "([0-9]+)\\.([0-9]+)\\.([0-9]+)" PROJECT_VERSION "${version_line}")
+set(PROJECT_VERSION_MAJOR ${CMAKE_MATCH_1})
+set(PROJECT_VERSION_MINOR ${CMAKE_MATCH_2})
+set(PROJECT_VERSION_PATCH ${CMAKE_MATCH_3})
+configure_file(${HZDHLIP_ROOT}/cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/hzdhlip/version.hpp @ONLY)
+file(GLOB HZDHLIP_APP_SOURCES CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/app/*.cpp)
+add_executable(hzdhlip ${HZDHLIP_APP_SOURCES})
+target_link_libraries(hzdhlip PRIVATE hzdhlip_fuzz_lib)
+target_compile_definitions(hzdhlip PRIVATE HZDHLIP_HAVE_GLFW=1)
+target_include_directories(hzdhlip PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+
+# The fast part of the test suite on the same sanitized library and tool (scripts/test_sanitize.sh):
+# the readers, dynamics, controller, estimator, H-LIP, gait and NLP code, the CLI (the hostile
+# input table included) and the plots and renderer, under ASan + UBSan without a second
+# sanitized build. Left out: the Slurm cluster test, and the long closed-loop walks and
+# IPOPT solves.
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE SANITIZED_TESTS CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/tests/*.cpp)
 list(FILTER SANITIZED_TESTS EXCLUDE REGEX
-     "/tests/(app|viz|slurm|install)/|/test_closed_loop\\.cpp$|/test_command_tracking\\.cpp$|/test_robustness\\.cpp$|/test_hzd_solve\\.cpp$")
+     "/tests/(slurm|install)/|/test_closed_loop\\.cpp$|/test_command_tracking\\.cpp$|/test_robustness\\.cpp$|/test_hzd_solve\\.cpp$")
 add_executable(hzdhlip_tests_sanitized ${SANITIZED_TESTS})
 target_include_directories(hzdhlip_tests_sanitized PRIVATE ${HZDHLIP_ROOT}/tests)
-target_compile_definitions(hzdhlip_tests_sanitized PRIVATE HZDHLIP_TEST_FIXTURES="${HZDHLIP_ROOT}/tests/fixtures")
+target_compile_definitions(hzdhlip_tests_sanitized PRIVATE HZDHLIP_TEST_FIXTURES="${HZDHLIP_ROOT}/tests/fixtures"
+                           HZDHLIP_CLI="$<TARGET_FILE:hzdhlip>")
 target_link_libraries(hzdhlip_tests_sanitized PRIVATE hzdhlip_fuzz_lib GTest::gtest GTest::gtest_main)
+add_dependencies(hzdhlip_tests_sanitized hzdhlip)

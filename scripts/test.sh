@@ -6,7 +6,7 @@
 # same clang tree as the fuzz targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh build
+scripts/setup.sh build hzdhlip_suite
 (cd build && ctest --output-on-failure -j"$(nproc)")
 tests/install/run.sh build
 scripts/test_sanitize.sh

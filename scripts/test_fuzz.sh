@@ -2,7 +2,7 @@
 # Bounded fuzz runs of every file reader and the number parsing (fuzz/): builds the libFuzzer
 # targets with clang-14 (ASan + UBSan) in build-fuzz/ (scripts/sanitized_build.sh), seeds each corpus with the bundled
 # files and the regression inputs in fuzz/regressions/TARGET/, replays the regressions, then
-# fuzzes each target for FUZZ_SECONDS (default 25 s). A crash, a leak, a hang (> 10 s on one
+# fuzzes each target for FUZZ_SECONDS (default 25 s), one target per core at a time. A crash, a leak, a hang (> 10 s on one
 # input), an uncaught exception or an out-of-memory fails the run; the input is saved as
 # build-fuzz/findings/TARGET/crash-* (add it to fuzz/regressions/TARGET/ with the fix).
 # Usage: scripts/test_fuzz.sh [SECONDS] [TARGET...]   (called by scripts/test.sh)
@@ -71,26 +71,38 @@ rm -rf "$TMPDIR"; mkdir -p "$TMPDIR"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_odr_violation=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-failed=()
-for t in "${targets[@]}"; do
-  mkdir -p "$build_dir/findings/$t"
+# fuzz_one TARGET: replays its regression inputs, then fuzzes it; exit 1 on a finding.
+fuzz_one() {
+  local t=$1 work=$build_dir/work/$1 log=$build_dir/findings/$1
+  mkdir -p "$log"
   # The regression inputs first, each once; then fuzzing from the whole corpus.
   if [ -d "fuzz/regressions/$t" ] && ! "$build_dir/$t" -timeout=10 fuzz/regressions/"$t"/* \
-      >"$build_dir/findings/$t/regressions.log" 2>&1; then
+      >"$log/regressions.log" 2>&1; then
     echo "fuzz: $t: a regression input fails (build-fuzz/findings/$t/regressions.log)" >&2
-    failed+=("$t"); continue
+    return 1
   fi
-  work=$build_dir/work/$t; rm -rf "$work"; mkdir -p "$work"
+  rm -rf "$work"; mkdir -p "$work"
   if "$build_dir/$t" "$work" "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$build_dir/findings/$t/" \
-      >"$build_dir/findings/$t/fuzz.log" 2>&1; then
-    echo "fuzz: $t: $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$build_dir/findings/$t/fuzz.log" | grep -o '[0-9]*$') inputs in ${seconds} s, no finding" >&2
+      -max_len=65536 -print_final_stats=1 -artifact_prefix="$log/" >"$log/fuzz.log" 2>&1; then
+    echo "fuzz: $t: $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$log/fuzz.log" | grep -o '[0-9]*$') inputs in ${seconds} s, no finding" >&2
   else
     echo "fuzz: $t: FINDING (build-fuzz/findings/$t/):" >&2
     grep -m3 -E "fuzz: a reader|ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|SUMMARY" \
-      "$build_dir/findings/$t/fuzz.log" >&2 || tail -5 "$build_dir/findings/$t/fuzz.log" >&2
-    failed+=("$t")
+      "$log/fuzz.log" >&2 || tail -5 "$log/fuzz.log" >&2
+    return 1
   fi
+}
+
+# One target per core at a time (each fuzzer is single-threaded).
+declare -A pid_of
+failed=()
+for t in "${targets[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+  fuzz_one "$t" &
+  pid_of[$t]=$!
+done
+for t in "${targets[@]}"; do
+  wait "${pid_of[$t]}" || failed+=("$t")
 done
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: findings in: ${failed[*]}" >&2

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# The fast part of the test suite under AddressSanitizer + UndefinedBehaviorSanitizer: the
-# unit tests of the library (hzdhlip_tests_sanitized, fuzz/CMakeLists.txt: every test but the
-# CLI and viz ones, the Slurm cluster, the closed-loop walks and the IPOPT solves), built with
-# clang-14 in build-fuzz/ beside the fuzz targets (scripts/sanitized_build.sh), run in two
-# shards. Left out as well: the whole-NLP finite-difference checks (16 s on ADAM in the
-# Release build, over 10 min under the sanitizers; the blocks are each checked in HzdDerivatives). Any ASan or UBSan
-# report fails the run (UBSan with -fno-sanitize-recover, ASan aborts), and so does a
+# The fast part of the test suite under AddressSanitizer + UndefinedBehaviorSanitizer:
+# hzdhlip_tests_sanitized (fuzz/CMakeLists.txt: the unit tests of the library, and the CLI and
+# viz tests on the sanitized tool, the hostile-input table included), built with clang-14 in
+# build-fuzz/ beside the fuzz targets (scripts/sanitized_build.sh), run in one shard per core.
+# Left out, as the long part of the suite: the Slurm cluster, the closed-loop walks and IPOPT
+# solves (left out of the binary), and below, the tests whose time goes into tens of seconds
+# of simulated walking (each 35-100 s under the sanitizers, against 1-7 s in the Release
+# build) and the whole-NLP finite-difference checks (16 s on ADAM in the Release build, over
+# 10 min under the sanitizers; the blocks are each checked in HzdDerivatives). Any ASan or
+# UBSan report fails the run (UBSan with -fno-sanitize-recover, ASan aborts), and so does a
 # failing test.
 # Usage: scripts/test_sanitize.sh   (called by scripts/test.sh)
 set -euo pipefail
@@ -17,7 +20,11 @@ scripts/sanitized_build.sh hzdhlip_tests_sanitized
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_odr_violation=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-filter='-HzdNlp.AssembledDerivatives*'
+long_walks=(CliSim.ViewWalksWithTheController CliEval.ShardsMergeToTheTableOfOneProcess
+            CliEval.AKilledSweepResumesWithoutRerunningFinishedRuns CliEval.ACellEqualsTheSimulationOfItsScenario
+            CliEval.PlotsDrawTheTable CliEval.ShortSweepGivesATablePerCell VizCli.ViewAppliesTheScenariosPushes
+            VizSimFigures.TerrainTrackingFromARealClimb)
+filter="-HzdNlp.AssembledDerivatives*$(printf ':%s' "${long_walks[@]}")"
 shards=$(nproc)
 log_dir=build-fuzz/sanitized
 rm -rf "$log_dir"; mkdir -p "$log_dir"
