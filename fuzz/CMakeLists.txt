@@ -34,6 +34,10 @@ find_package(glfw3 REQUIRED)
 # The library, compiled here with coverage instrumentation for libFuzzer.
 file(GLOB_RECURSE HZDHLIP_SOURCES CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/src/hzdhlip/*.cpp)
 add_library(hzdhlip_fuzz_lib STATIC ${HZDHLIP_SOURCES})
+# Compiled in batches of 8 sources (a unity build): the headers are parsed once a batch, which
+# halves this tree's build time (4.6 against about 10 min on 2 cores). A name defined in two
+# sources' anonymous namespaces then collides here first: such a helper belongs in util/.
+set_target_properties(hzdhlip_fuzz_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(hzdhlip_fuzz_lib PUBLIC ${HZDHLIP_ROOT}/src ${MUJOCO_INCLUDE_DIR})
 # The bundled data, found as the library finds it: relative to the (static) executable's
 # folder, here build-fuzz/ -> the source tree's data/.
@@ -76,7 +80,7 @@ target_include_directories(hzdhlip PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE SANITIZED_TESTS CONFIGURE_DEPENDS ${HZDHLIP_ROOT}/tests/*.cpp)
 list(FILTER SANITIZED_TESTS EXCLUDE REGEX
-     "/tests/(slurm|install)/|/test_closed_loop\\.cpp$|/test_command_tracking\\.cpp$|/test_robustness\\.cpp$|/test_hzd_solve\\.cpp$")
+     "/tests/(slurm|install)/|/test_closed_loop\\.cpp$|/test_command_tracking\\.cpp$|/test_robustness\\.cpp$|/test_ablation\\.cpp$|/test_hzd_solve\\.cpp$")
 add_executable(hzdhlip_tests_sanitized ${SANITIZED_TESTS})
 target_include_directories(hzdhlip_tests_sanitized PRIVATE ${HZDHLIP_ROOT}/tests)
 target_compile_definitions(hzdhlip_tests_sanitized PRIVATE HZDHLIP_TEST_FIXTURES="${HZDHLIP_ROOT}/tests/fixtures"

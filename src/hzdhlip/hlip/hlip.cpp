@@ -8,17 +8,13 @@
 #include <string>
 
 #include "hzdhlip/util/error.hpp"
+#include "hzdhlip/util/yaml_tree.hpp"
 
 namespace hzdhlip {
 
 namespace {
 
-// Shortest text that reads back as the same double ("-1", "0.25", "nan").
-std::string numberText(double x) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), x);
-  return std::string(buf, res.ptr);
-}
+using yaml::numberText;
 
 void requireFinite(const char* what, double x) {
   if (!std::isfinite(x)) {

@@ -2,17 +2,14 @@
 #include "hzdhlip/hzd/ipopt_nlp.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <map>
 
+#include "hzdhlip/util/clock.hpp"
+
 namespace hzdhlip::hzd {
 namespace {
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // IPOPT's infinity (nlp_lower/upper_bound_inf default ±1e19).
 double ipoptBound(double v) {
@@ -25,11 +22,11 @@ double ipoptBound(double v) {
 struct Timer {
   double& acc;
   double& cpu;
-  double t0 = now();
+  double t0 = steadySeconds();
   std::clock_t c0 = std::clock();
   Timer(double& a, double& c) : acc(a), cpu(c) {}
   ~Timer() {
-    acc += now() - t0;
+    acc += steadySeconds() - t0;
     cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   }
 };
@@ -42,7 +39,7 @@ Eigen::Map<const Eigen::VectorXd> asVector(const Ipopt::Number* x, Ipopt::Index 
 
 GaitNlp::GaitNlp(const GaitProblem& problem, const Eigen::VectorXd& x0, IterationCallback callback)
     : p_(problem), x0_(x0), callback_(std::move(callback)) {
-  start_ = now();
+  start_ = steadySeconds();
   const auto& blocks = p_.constraints();
   const Eigen::VectorXd& typ = p_.typical();
   pattern_.resize(blocks.size());
@@ -235,7 +232,7 @@ bool GaitNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipo
   info.inf_pr = inf_pr;
   info.inf_du = inf_du;
   info.mu = mu;
-  info.seconds = now() - start_;
+  info.seconds = steadySeconds() - start_;
   return callback_(info);
 }
 

@@ -4,20 +4,16 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <map>
 
 #include "hzdhlip/hzd/initial_guess.hpp"
+#include "hzdhlip/util/clock.hpp"
 #include "hzdhlip/util/error.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 const char* returnName(Ipopt::SolverReturn s) {
   using namespace Ipopt;
@@ -79,7 +75,7 @@ IterationCallback stderrProgress(const std::string& prefix) {
 
 GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   const HzdConfig& c = p.config();
-  const double t0 = now();
+  const double t0 = steadySeconds();
   const std::clock_t c0 = std::clock();
   Eigen::VectorXd x0;
   if (o.warm_start) {
@@ -99,7 +95,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   bool timed_out = false;
   IterationCallback cb = [&](const IterationInfo& it) {
     if (o.progress && !o.progress(it)) return false;
-    if (now() > deadline) {
+    if (steadySeconds() > deadline) {
       timed_out = true;
       return false;
     }
@@ -160,7 +156,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   const Ipopt::ApplicationReturnStatus ret = app->OptimizeTNLP(nlp);
 
   GaitSolution s;
-  s.seconds = now() - t0;
+  s.seconds = steadySeconds() - t0;
   s.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   s.eval_seconds = nlp->evalSeconds();
   s.eval_cpu_seconds = nlp->evalCpuSeconds();
