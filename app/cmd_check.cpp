@@ -117,7 +117,7 @@ RunFn setupCheck(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"check", "Check a robot's files (model, robot file, controller, library) before any solve", setupCheck};
+RegisterCommand checkCommand{"check", "Check a robot's files (model, robot file, controller, library) before any solve", setupCheck};
 
 }  // namespace
 }  // namespace hzdhlip::app

@@ -285,7 +285,7 @@ RunFn setupEval(CLI::App& sub) {
   return [o, m, merge]() { return merge->parsed() ? runMerge(*m) : runEval(*o); };
 }
 
-RegisterCommand reg{"eval", "Batch evaluation of a sweep of scenarios over several processes", setupEval};
+RegisterCommand evalCommand{"eval", "Batch evaluation of a sweep of scenarios over several processes", setupEval};
 
 }  // namespace
 }  // namespace hzdhlip::app

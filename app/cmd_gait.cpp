@@ -103,7 +103,7 @@ RunFn setupGait(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"gait", "Optimise one HLIP-consistent HZD gait (direct collocation, IPOPT)", setupGait};
+RegisterCommand gaitCommand{"gait", "Optimise one HLIP-consistent HZD gait (direct collocation, IPOPT)", setupGait};
 
 }  // namespace
 }  // namespace hzdhlip::app

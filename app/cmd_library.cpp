@@ -155,7 +155,7 @@ RunFn setupLibrary(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"library", "Optimise a gait library over a speed range (warm-started)", setupLibrary};
+RegisterCommand libraryCommand{"library", "Optimise a gait library over a speed range (warm-started)", setupLibrary};
 
 }  // namespace
 }  // namespace hzdhlip::app

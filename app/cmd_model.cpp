@@ -89,7 +89,7 @@ RunFn setupModel(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"model", "Summary of a MuJoCo model: sizes, mass, COM, joints, torque bounds", setupModel};
+RegisterCommand modelCommand{"model", "Summary of a MuJoCo model: sizes, mass, COM, joints, torque bounds", setupModel};
 
 }  // namespace
 }  // namespace hzdhlip::app

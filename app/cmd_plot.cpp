@@ -64,7 +64,7 @@ RunFn setupPlot(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"plot", "Figures of a gait: outputs, joint angles, torques, COM orbit", setupPlot};
+RegisterCommand plotCommand{"plot", "Figures of a gait: outputs, joint angles, torques, COM orbit", setupPlot};
 
 }  // namespace
 }  // namespace hzdhlip::app

@@ -267,7 +267,7 @@ RunFn setupSim(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"sim", "Simulate a walking scenario in MuJoCo", setupSim};
+RegisterCommand simCommand{"sim", "Simulate a walking scenario in MuJoCo", setupSim};
 
 }  // namespace
 }  // namespace hzdhlip::app

@@ -70,7 +70,7 @@ RunFn setupSynth(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"synth-library", "Write a synthetic (H-LIP) gait library, a stand-in for HZD gaits", setupSynth};
+RegisterCommand synthCommand{"synth-library", "Write a synthetic (H-LIP) gait library, a stand-in for HZD gaits", setupSynth};
 
 }  // namespace
 }  // namespace hzdhlip::app

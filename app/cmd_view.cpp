@@ -287,7 +287,7 @@ RunFn setupView(CLI::App& sub) {
   };
 }
 
-RegisterCommand reg{"view", "Interactive viewer: the walking controller; keys set the velocity command, P pushes",
+RegisterCommand viewCommand{"view", "Interactive viewer: the walking controller; keys set the velocity command, P pushes",
                     setupView};
 
 }  // namespace

@@ -71,6 +71,8 @@ add_executable(hzdhlip ${HZDHLIP_APP_SOURCES})
 target_link_libraries(hzdhlip PRIVATE hzdhlip_fuzz_lib)
 target_compile_definitions(hzdhlip PRIVATE HZDHLIP_HAVE_GLFW=1)
 target_include_directories(hzdhlip PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+# A unity build as the library: 1.1 against 2.9 min.
+set_target_properties(hzdhlip PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
 # The fast part of the test suite on the same sanitized library and tool (scripts/test_sanitize.sh):
 # the readers, dynamics, controller, estimator, H-LIP, gait and NLP code, the CLI (the hostile

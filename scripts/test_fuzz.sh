@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Bounded fuzz runs of every file reader and the number parsing (fuzz/): builds the libFuzzer
-# targets with clang-14 (ASan + UBSan) in build-fuzz/ (scripts/sanitized_build.sh), seeds each corpus with the bundled
-# files and the regression inputs in fuzz/regressions/TARGET/, replays the regressions, then
-# fuzzes each target for FUZZ_SECONDS (default 25 s), one target per core at a time. A crash, a leak, a hang (> 10 s on one
-# input), an uncaught exception or an out-of-memory fails the run; the input is saved as
+# targets with clang-14 (ASan + UBSan) in build-fuzz/ (scripts/sanitized_build.sh), seeds
+# each corpus with the bundled files and the regression inputs in fuzz/regressions/TARGET/,
+# replays the regressions, then fuzzes each target for FUZZ_SECONDS (default 25 s), one
+# target per core at a time. A crash, a leak, a hang (> 10 s on one input), an uncaught
+# exception or an out-of-memory fails the run; the input is saved as
 # build-fuzz/findings/TARGET/crash-* (add it to fuzz/regressions/TARGET/ with the fix).
 # Usage: scripts/test_fuzz.sh [SECONDS] [TARGET...]   (called by scripts/test.sh)
 set -euo pipefail
@@ -68,9 +69,7 @@ targets=("$@")
 # The targets' scratch files (fuzz/fuzz_input.hpp) stay inside the build directory.
 export TMPDIR=$PWD/$build_dir/tmp
 rm -rf "$TMPDIR"; mkdir -p "$TMPDIR"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_odr_violation=0"
-export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+source scripts/sanitize_env.sh
 # fuzz_one TARGET: replays its regression inputs, then fuzzes it; exit 1 on a finding.
 fuzz_one() {
   local t=$1 work=$build_dir/work/$1 log=$build_dir/findings/$1

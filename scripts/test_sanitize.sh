@@ -15,11 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/sanitized_build.sh hzdhlip_tests_sanitized
 
-# MuJoCo, Mesa and IPOPT are not built with the sanitizers; their allocations at exit are
-# not ours (scripts/sanitize.supp lists them).
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_odr_violation=0"
-export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+source scripts/sanitize_env.sh
 long_walks=(CliSim.ViewWalksWithTheController CliEval.ShardsMergeToTheTableOfOneProcess
             CliEval.AKilledSweepResumesWithoutRerunningFinishedRuns CliEval.ACellEqualsTheSimulationOfItsScenario
             CliEval.PlotsDrawTheTable CliEval.ShortSweepGivesATablePerCell VizCli.ViewAppliesTheScenariosPushes
