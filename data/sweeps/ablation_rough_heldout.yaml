@@ -12,7 +12,6 @@ axes:
     key: controller
     values:
       - {}                                                                  # none: the defaults
-      - {swing: {hold: {gain: 0}}}                                          # the touchdown hold
       - {heading: {follow: {rate: 0}, course_hold: 0}}                      # heading follow and course hold
       - {touchdown: {height_transition: {com_phase: 0, swing_phase: 0}}}    # the height transition
       - {swing: {clearance: 0}}                                             # the swing clearance

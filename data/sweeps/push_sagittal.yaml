@@ -1,7 +1,7 @@
 # Sagittal push recovery over the phase of the step and the push direction: 60 N for
 # 0.1 s forward / backward while walking in place.
 # 12 push times spread over one step (T_S = 0.25 s) x both directions.
-#   build-push/hzdhlip eval data/sweeps/push_sagittal.yaml --jobs 2 --json
+#   hzdhlip eval data/sweeps/push_sagittal.yaml --jobs 2 --json
 scenario: ../scenarios/push_sagittal.yaml
 repeats: 1
 axes:

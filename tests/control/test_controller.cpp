@@ -223,52 +223,10 @@ TEST(ControlController, TorquesWithinBoundsAndNoAllocationPerTick) {
   cfg.course_hold = 2.0;
   cfg.swing_z_clearance = 0.03;
   cfg.swing_z_descent_speed = 0.3;
-  cfg.swing_z_hold_gain = 0.5;
   cfg.heading_follow = 10.0;
   cfg.heading_follow_deadband = 0.05;
   cfg.swing_leg_ik = "whole_body";  // the default is measured_base
   check(cfg, "options");
-}
-
-// The touchdown hold raises the swing target by gain · (lag behind this tick's horizontal
-// reference − deadband), ramped in by a smoothstep from swing_z_hold_start to the end of the
-// horizontal swing, and leaves it alone before swing_z_hold_start. Two controllers see the
-// same (standing) state with a forward command, so the foot lags its reference more and more.
-TEST(ControlController, TouchdownHoldRaisesTheSwingFootLaggingItsReference) {
-  const auto& a = adam();
-  ControllerConfig off = defaultControllerConfig();
-  off.step_time_adaptation = 0;  // the horizontal swing ends at τ = 1
-  off.swing_z_hold_gain = 0;
-  ControllerConfig on = off;
-  on.swing_z_hold_gain = 0.4;
-  on.swing_z_hold_max = 1.0;
-  Controller c0(a.model, a.robot, a.lib, off), c1(a.model, a.robot, a.lib, on);
-  RobotState s = standingState();
-  s.contact[1] = false;  // the swing foot (right, in the first left stance) stays in the air
-  c0.reset(s);
-  c1.reset(s);
-  Eigen::VectorXd tau(a.model.nu);
-  const double T = a.lib.gaits.front().period;
-  int checked = 0;
-  for (int k = 0; k <= 230; ++k) {
-    s.t = 0.001 * k;
-    c0.update(s, {0.4, 0.0, 0.0}, tau);
-    c1.update(s, {0.4, 0.0, 0.0}, tau);
-    const auto& st = c1.status();
-    ASSERT_EQ(st.steps, 0);
-    const double tau_k = s.t / T;
-    const double dz = st.swing_target.z() - c0.status().swing_target.z();
-    if (tau_k <= on.swing_z_hold_start) {
-      EXPECT_EQ(dz, 0.0) << "tau " << tau_k;
-      continue;
-    }
-    const double r = std::min(1.0, (tau_k - on.swing_z_hold_start) / (1.0 - on.swing_z_hold_start));
-    const double lag = (st.swing_target.head<2>() - st.swing_foot.head<2>()).norm();
-    EXPECT_NEAR(dz, on.swing_z_hold_gain * std::max(0.0, lag - on.swing_z_hold_deadband) * r * r * (3 - 2 * r), 1e-9)
-        << "tau " << tau_k;
-    if (lag > on.swing_z_hold_deadband + 0.01) ++checked;
-  }
-  EXPECT_GT(checked, 30) << "ticks with the foot lagging its reference by more than the deadband";
 }
 
 // With foot switches the stance changes only on contact: a swing foot that has not landed by
@@ -615,8 +573,6 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("swing: {measured_axes: [1, 1]}\n", "swing.measured_axes");
   expectErrorNaming("swing: {yaw_turn_rate: 0}\n", "swing.yaw_turn_rate");
   expectErrorNaming("stepping: {gain_scale_y: [1.0]}\n", "stepping.gain_scale_y");
-  expectErrorNaming("swing: {hold: {start: 1.0}}\n", "swing.hold.start");
-  expectErrorNaming("swing: {hold: {gain: -0.1}}\n", "swing.hold.gain");
   expectErrorNaming("heading: {follow: {rate: -1}}\n", "heading.follow.rate");
   expectErrorNaming("heading: {course_hold: -1}\n", "heading.course_hold");
   expectErrorNaming("touchdown: {height_transition: {com_phase: -0.1}}\n", "touchdown.height_transition.com_phase");
@@ -628,6 +584,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("heading_follow: 5\n", "is now 'heading.follow.rate'");
   expectErrorNaming("hlip_velocity: com\n", "'hlip_velocity' was removed");
   expectErrorNaming("gain: lqr\n", "'gain' was removed");
+  expectErrorNaming("swing: {hold: {gain: 0.3}}\n", "'swing.hold' was removed");
   EXPECT_EQ(loadControllerConfig(write("stepping: {gain_scale_y: [0.9, 0.8]}\n")).gain_scale.row(1),
             Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).

@@ -135,7 +135,7 @@ TEST(SimClosedLoop, BundledLateralPushRecoveredWithinFourSteps) {
 // The same push at four phases spread over one step (a right touchdown at t = 5.2 s), in
 // both directions: none falls and every one is recovered. With the defaults 7 of the 8 take
 // the paper's 4 steps and −60 N at t = 5.188 s takes 13 (the 12-phase report sweep,
-// data/sweeps/push_lateral.yaml, has 14 of 24 within 4 and a maximum of 13; docs/results.md
+// data/sweeps/push_lateral.yaml, has 15 of 24 within 4 and a maximum of 13; docs/results.md
 // "Push recovery"). The test asks for 6 of 8 within 4, so losing two of them fails it, and
 // for at most 15 steps (13 measured, the sweep's maximum too).
 TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {

@@ -114,12 +114,6 @@ void swingKeys(Schema<C>& c) {
            "on uneven ground (touchdown.uneven): extra swing height 16 τ² (1 − τ)² · this");
   c.number("swing.descent_speed", &C::swing_z_descent_speed, positive(), "m/s",
            "after τ = 1 without a touchdown the swing foot keeps descending at this speed until it lands (a step down)");
-  c.number("swing.hold.gain", &C::swing_z_hold_gain, nonNegative(), "m/m",
-           "touchdown hold: a foot lagging its horizontal reference is raised by this times the lag; 0: off");
-  c.number("swing.hold.deadband", &C::swing_z_hold_deadband, nonNegative(), "m", "... beyond this distance");
-  c.number("swing.hold.start", &C::swing_z_hold_start, Range{0, 1, false, true, ""}, "",
-           "... ramped in from this τ to the end of the swing x/y");
-  c.number("swing.hold.max", &C::swing_z_hold_max, nonNegative(), "m", "... by at most this");
   c.text("swing.leg_ik", &C::swing_leg_ik, {"whole_body", "measured_base"},
          "the swing leg's joint targets: from the whole-body IK, or re-solved from the measured base");
   c.custom("swing.measured_axes", "[3 numbers]", "any", "",
@@ -190,9 +184,8 @@ void oldKeys(Schema<C>& c) {
       {"height_transition_swing_phase", "touchdown.height_transition.swing_phase"},
       {"height_transition_max", "touchdown.height_transition.max"}, {"swing_z_offset", "swing.z_offset"},
       {"swing_z_end_offset", "swing.z_end_offset"}, {"swing_z_clearance", "swing.clearance"},
-      {"swing_z_descent_speed", "swing.descent_speed"}, {"swing_z_hold_gain", "swing.hold.gain"},
-      {"swing_z_hold_deadband", "swing.hold.deadband"}, {"swing_z_hold_start", "swing.hold.start"},
-      {"swing_z_hold_max", "swing.hold.max"}, {"swing_leg_ik", "swing.leg_ik"},
+      {"swing_z_descent_speed", "swing.descent_speed"},
+      {"swing_leg_ik", "swing.leg_ik"},
       {"swing_leg_measured_axes", "swing.measured_axes"}, {"swing_leg_yaw_follow", "swing.yaw_follow"},
       {"swing_leg_yaw_deadband", "swing.yaw_deadband"}, {"swing_leg_yaw_turn_rate", "swing.yaw_turn_rate"},
       {"yaw_rate_max", "heading.yaw_rate_max"}, {"vy_max", "heading.vy_max"}, {"heading_follow", "heading.follow.rate"},
@@ -204,7 +197,8 @@ void oldKeys(Schema<C>& c) {
   for (const auto& r : renames) c.renamed(r[0], r[1]);
   // Options that no bundled file used and that did not help where measured (docs/results.md).
   for (const char* k : {"gain", "lqr", "hlip_velocity", "com_height_for_hlip", "step_freeze_phase", "torso_pitch_offset",
-                        "stance_yaw_feedback", "swing_yaw_feedback", "swing_xy_end_phase"}) {
+                        "stance_yaw_feedback", "swing_yaw_feedback", "swing_xy_end_phase", "swing.hold",
+                        "swing_z_hold_gain", "swing_z_hold_deadband", "swing_z_hold_start", "swing_z_hold_max"}) {
     c.removed(k);
   }
 }

@@ -67,14 +67,6 @@ struct ControllerConfig {
   double swing_z_clearance = 0.03;    // on uneven ground: extra swing height 16 τ² (1 − τ)² · this (peak at τ = ½) [m]
   double swing_z_descent_speed = 0.5; // after τ = 1 without touchdown the swing foot keeps going
                                       //   down at this speed until it lands (a step down) [m/s]
-  // Touchdown hold: from τ = swing_z_hold_start on, the swing foot is raised by
-  // swing_z_hold_gain · (horizontal distance from the foot to its step − swing_z_hold_deadband),
-  // at most swing_z_hold_max, so that a foot still far from its step (a late change of the
-  // step after a push) does not land short of it.
-  double swing_z_hold_gain = 0.3;     // [m/m]; 0: off
-  double swing_z_hold_deadband = 0.02;  // [m]
-  double swing_z_hold_start = 0.5;    // τ from which the hold ramps in (full at swing x/y's end)
-  double swing_z_hold_max = 0.05;     // [m]
   // Height transition at touchdown (uneven ground): the gait's COM height and swing height
   // are relative to the stance foot, so a touchdown on a foot higher or lower than the last
   // one makes both references jump. With these > 0 the jump is carried over and blended out

@@ -1,7 +1,7 @@
 // Controller stage: the H-LIP state z_R = (p, v) per horizontal direction, in the heading
 // frame relative to the stance foot:
 //   p = R(ψ_h)ᵀ (p_c − p_st),   v = R(ψ_h)ᵀ ṗ_c
-// and the measured swing foot in the same frame (for the touchdown hold and the log).
+// and the measured swing foot in the same frame (for the log).
 // The velocity the step law predicts with (st.hlip_vel) is v, or with stepping.prediction:
 // alip the angular momentum L about the stance foot in velocity units,
 //   v_L = (L_y, −L_x) / (m H),   H = p_c,z − p_st,z   (heading frame)

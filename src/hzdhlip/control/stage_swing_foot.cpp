@@ -5,29 +5,12 @@
 // Height: the gait's swing_z plus
 //   swing.z_offset + swing.z_end_offset · τ + swing.clearance · 16 τ² (1 − τ)²
 //   − swing.descent_speed · (τ − 1) T_S after τ = 1 (a step down),
-//   + the touchdown hold min(hold.max, hold.gain · (|p_ref − p_sw| − hold.deadband)) · smoothstep,
-//     p_ref this tick's horizontal reference
 //   + the height transition's fade of the start height (stage_touchdown.cpp).
 #include <algorithm>
 
 #include "hzdhlip/control/controller_stages.hpp"
 
 namespace hzdhlip::control {
-namespace {
-
-// Touchdown hold: how much to raise a foot that lags its horizontal reference late in the
-// swing (held back by an edge, or the step moved by a push). The lag is measured against this
-// tick's reference, not the step's end, so a long nominal step does not raise the foot.
-double touchdownHold(const ControllerConfig& cfg, const ControllerData& d) {
-  const double tau = d.tick.tau;
-  const double ramp = std::clamp((tau - cfg.swing_z_hold_start) / std::max(d.tick.xy_end - cfg.swing_z_hold_start, 1e-3),
-                                 0.0, 1.0);
-  const double dist = (Eigen::Vector2d(d.tick.sx.p, d.tick.sy.p) - d.st.swing_foot.head<2>()).norm();
-  return std::min(cfg.swing_z_hold_max, cfg.swing_z_hold_gain * std::max(0.0, dist - cfg.swing_z_hold_deadband)) *
-         ramp * ramp * (3 - 2 * ramp);
-}
-
-}  // namespace
 
 void stageSwingFoot(const ControllerModel& m, ControllerData& d) {
   const ControllerConfig& cfg = m.cfg;
@@ -51,7 +34,6 @@ void stageSwingFoot(const ControllerModel& m, ControllerData& d) {
               cfg.swing_z_descent_speed * late;
   k.sz_d = tau < 1.0 ? (d.outDot(kSwingZ, tc) + cfg.swing_z_end_offset + clearance * bump_d) / T
                      : -cfg.swing_z_descent_speed;
-  if (cfg.swing_z_hold_gain > 0 && tau > cfg.swing_z_hold_start) sz += touchdownHold(cfg, d);
   // Height transition (uneven ground): the swing foot starts from where it is.
   k.sw_fade = d.swing_z_jump != 0 ? fadeOut(d.swing_z_jump, tau, cfg.height_transition_swing_phase, T) : Fade{0, 0};
   sz += k.sw_fade.value;
