@@ -585,6 +585,7 @@ TEST(ControlConfig, BundledFileLoadsAndBadKeysAreNamed) {
   expectErrorNaming("hlip_velocity: com\n", "'hlip_velocity' was removed");
   expectErrorNaming("gain: lqr\n", "'gain' was removed");
   expectErrorNaming("swing: {hold: {gain: 0.3}}\n", "'swing.hold' was removed");
+  expectErrorNaming("stepping: {prediction: alip}\n", "'stepping.prediction' was removed");
   EXPECT_EQ(loadControllerConfig(write("stepping: {gain_scale_y: [0.9, 0.8]}\n")).gain_scale.row(1),
             Eigen::RowVector2d(0.9, 0.8));
   // The bundled file says what the built-in defaults say (the tuned settings).

@@ -1,7 +1,8 @@
 // The step law's pre-impact prediction against the simulated robot (MuJoCo, true state): over
 // the steps of a run with pushes, the state predicted at mid-step (τ = 0.5) to the end of the
 // step, by the LIP from the COM velocity and by the ALIP from the angular momentum about the
-// stance foot (stepping.prediction), against the state at the impact.
+// stance foot (the ALIP), against the state at the impact. (A step law on the ALIP's state
+// recovered fewer lateral pushes than the LIP's: docs/results.md, "Push recovery".)
 #include <gtest/gtest.h>
 
 #include <cmath>

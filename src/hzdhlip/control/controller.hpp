@@ -50,7 +50,6 @@ struct ControllerStatus {
   // H-LIP, per horizontal direction (0 = x sagittal, 1 = y frontal), heading frame:
   Eigen::Vector2d com_rel = Eigen::Vector2d::Zero();      // COM position relative to the stance foot
   Eigen::Vector2d com_vel = Eigen::Vector2d::Zero();      // COM velocity
-  Eigen::Vector2d hlip_vel = Eigen::Vector2d::Zero();     // the velocity in z_R (com_vel, or L / (m H))
   Eigen::Vector2d pre_impact_p = Eigen::Vector2d::Zero(); // predicted pre-impact state z_R (p)
   Eigen::Vector2d pre_impact_v = Eigen::Vector2d::Zero(); //                              (v)
   Eigen::Vector2d nominal_p = Eigen::Vector2d::Zero();    // H-LIP orbit z_H (p)

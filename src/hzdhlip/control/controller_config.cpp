@@ -64,8 +64,6 @@ void gainScale(Schema<C>& c, const std::string& key, int row, const std::string&
 void steppingKeys(Schema<C>& c) {
   gainScale(c, "stepping.gain_scale_x", 0, "sagittal deadbeat gain's entries scaled: K ∘ [s_p, s_v]");
   gainScale(c, "stepping.gain_scale_y", 1, "frontal deadbeat gain's entries scaled (chosen on the lateral push sweep)");
-  c.text("stepping.prediction", &C::prediction, {"lip", "alip"},
-         "z_R from the COM velocity (lip) or the angular momentum about the stance foot, L / (m H) (alip)");
   c.number("stepping.width", &C::step_width, Range::any(), "m", "P2 orbit's step width W; < 0: the blended gait's");
   c.number("stepping.filter_time", &C::step_filter_time, nonNegative(), "s",
            "time constant of the step-length low-pass (restarted each step); 0: off");
@@ -197,7 +195,7 @@ void oldKeys(Schema<C>& c) {
   for (const auto& r : renames) c.renamed(r[0], r[1]);
   // Options that no bundled file used and that did not help where measured (docs/results.md).
   for (const char* k : {"gain", "lqr", "hlip_velocity", "com_height_for_hlip", "step_freeze_phase", "torso_pitch_offset",
-                        "stance_yaw_feedback", "swing_yaw_feedback", "swing_xy_end_phase", "swing.hold",
+                        "stance_yaw_feedback", "swing_yaw_feedback", "swing_xy_end_phase", "swing.hold", "stepping.prediction",
                         "swing_z_hold_gain", "swing_z_hold_deadband", "swing_z_hold_start", "swing_z_hold_max"}) {
     c.removed(k);
   }

@@ -28,10 +28,6 @@ struct ControllerConfig {
   // --- stepping: the H-LIP step law (eq:hlip_step_controller), deadbeat gain ------------
   // Per plane (row 0 sagittal, row 1 frontal), the gain's entries are scaled: K ∘ [s_p, s_v].
   Eigen::Matrix2d gain_scale = (Eigen::Matrix2d() << 1.0, 1.0, 1.15, 0.75).finished();  // frontal: fitted to the lateral push sweep
-  // The pre-impact state z_R the step law acts on: "lip" flows the measured COM position and
-  // velocity to the impact; "alip" flows the COM position and the angular momentum about the
-  // stance foot, L / (m H) (Gong and Grizzle's ALIP: with a point foot L̇ = m g p exactly).
-  std::string prediction = "lip";
   double step_width = -1;             // W [m]; < 0: the gait's step_width
   double step_filter_time = 0.01;     // time constant of the step-length low-pass [s]; 0 = off
   double step_x_max = 0.25;           // |ℓ_x| bound [m]

@@ -170,7 +170,6 @@ ControllerModel::ControllerModel(const dyn::Model& m, const RobotConfig& r, cons
     : model(m), robot(r), lib(l), cfg(c) {
   cfg.validate();
   retime_gain = cfg.step_time_adaptation > 0;
-  alip = cfg.prediction == "alip";
   n = model.n;
   nu = model.nu;
   if (lib.gaits.empty()) throw InputError("Controller: the gait library is empty");

@@ -40,7 +40,6 @@ struct ControllerModel {
   ControllerConfig cfg;
   int n = 0, nu = 0, base = 0;  // coordinates, actuators, q index of the floating base's x
   bool retime_gain = false;     // deadbeat gain recomputed for the adapted step time
-  bool alip = false;            // stepping.prediction: alip
 
   // Per library gait: index of each output (−1: absent), and the H-LIP gains.
   struct GaitInfo {

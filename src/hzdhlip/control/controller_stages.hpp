@@ -30,7 +30,7 @@ void stageGaitBlend(const ControllerModel& m, ControllerData& d);
 void stageMeasure(const ControllerModel& m, ControllerData& d, const RobotState& s);
 // Switches the stance at a touchdown (or at max_phase); writes tick.tau, tick.side, st.stance.
 void stageTouchdown(const ControllerModel& m, ControllerData& d, const RobotState& s);
-// The COM state relative to the stance foot in the heading frame; writes st.com_rel/com_vel/hlip_vel.
+// The COM state relative to the stance foot in the heading frame; writes st.com_rel/com_vel.
 void stageHlipState(const ControllerModel& m, ControllerData& d);
 // The H-LIP regulators' step lengths, filtered and bounded; writes st.step.
 void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState& s);

@@ -36,7 +36,7 @@ void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) 
   st.nominal_v = {p1.v, py.v};
   st.step_nominal = {p1.u, py.u};
   for (int dir = 0; dir < 2; ++dir) {
-    const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[dir], st.hlip_vel[dir], t_rem);
+    const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[dir], st.com_vel[dir], t_rem);
     st.pre_impact_p[dir] = z[0];
     st.pre_impact_v[dir] = z[1];
     st.step_raw[dir] = Hlip::stepLength(st.step_nominal[dir], z, {st.nominal_p[dir], st.nominal_v[dir]},
