@@ -468,7 +468,7 @@ namespace {
 // over the gaits, measured: |Δq| 3.4e-2, |Δq̇| 0.81 for the coarse library (the fast gaits;
 // tolerance 0.05, 1.0); 2.4e-3, 5.1e-2 at the default resolution (4.7e-4, 7.3e-3 up to
 // 0.8 m/s; tolerance 1e-2, 0.1); 4.4e-3, 0.115 for the terrain library (the 0 m/s gait;
-// tolerance 1e-2, 0.2); 8.7e-4, 9.8e-3 for Bolt's (tolerance 5e-3, 0.05). No shin capsule below
+// tolerance 1e-2, 0.2); 1.5e-4, 1.6e-3 for Bolt's (tolerance 5e-3, 0.05). No shin capsule below
 // the ground at a node, in the libraries of a robot with shins.
 struct BundledLibrary {
   const char* file;
