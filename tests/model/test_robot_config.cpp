@@ -50,6 +50,18 @@ TEST_F(RobotConfigTest, StandingPostureHasFeetOnTheGround) {
   }
 }
 
+// The simulation's thresholds: the robot file's values where it gives them (ADAM's 0.35 m and
+// 10 N), else half the standing torso height and 7 % of the weight (ADAM: 0.3422 m, 10.03 N).
+TEST_F(RobotConfigTest, FallAndFootSwitchThresholdsComeFromTheFileElseFromTheRobot) {
+  EXPECT_DOUBLE_EQ(fallHeight(cfg), 0.35);
+  EXPECT_DOUBLE_EQ(footContactForce(cfg, model), 10.0);
+  RobotConfig bare = cfg;
+  bare.fall_height.reset();
+  bare.foot_contact_force.reset();
+  EXPECT_NEAR(fallHeight(bare), 0.5 * 0.6844, 1e-12);
+  EXPECT_NEAR(footContactForce(bare, model), 0.07 * 14.61 * 9.81, 0.01);
+}
+
 TEST(RobotConfig, ErrorsNameFileAndKey) {
   const std::string path = ::testing::TempDir() + "/bad_robot.yaml";
   auto expectError = [&](const std::string& text, const std::string& needle) {

@@ -13,12 +13,12 @@ namespace {
 
 SimSetup boltSetup() { return loadSimSetup({}, dataDir() / "models" / "bolt" / "robot.yaml", {}, {}); }
 
-// Walking in place for 10 s: no fall (the torso's origin stays above 0.12 m, half its 0.25 m
-// standing height, and no leg touches the floor), a step every period after the first
+// Walking in place for 10 s: no fall (the torso's origin stays above the robot file's
+// fall_height, 0.12 m, half its 0.25 m walking height, and no leg touches the floor), a step every period after the first
 // (T = 0.16 s: 62 in 10 s; at least 55), the speed held at zero and the torso still at its
 // walking height at the end. (Measured: 63 steps, vx_rmse 0.013 m/s, 0.15 m of drift.)
 TEST(SimBolt, WalksInPlaceOnItsOwnLibrary) {
-  const Scenario sc = parseScenario("duration: 10.0\ncommand: [[0, 0, 0, 0]]\nfall_height: 0.12\n", "bolt_in_place");
+  const Scenario sc = parseScenario("duration: 10.0\ncommand: [[0, 0, 0, 0]]\n", "bolt_in_place");
   const SimResult r = simulate(boltSetup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;
   EXPECT_NEAR(r.sim_time, 10.0, 1e-6);
@@ -34,7 +34,7 @@ TEST(SimBolt, WalksInPlaceOnItsOwnLibrary) {
 // x = 2.76 m, 64 steps.)
 TEST(SimBolt, WalksForwardAt0p3OnItsOwnLibrary) {
   const Scenario sc = parseScenario(
-      "duration: 10.0\ncommand: [[0, 0, 0, 0], [2, 0.3, 0, 0]]\nmetrics_start: 4.0\nfall_height: 0.12\n",
+      "duration: 10.0\ncommand: [[0, 0, 0, 0], [2, 0.3, 0, 0]]\nmetrics_start: 4.0\n",
       "bolt_forward");
   const SimResult r = simulate(boltSetup(), sc);
   EXPECT_FALSE(r.fell) << r.fall_reason;

@@ -13,3 +13,7 @@ mirror:
 standing:
   base: [0, 0, 0.6844, 0, 0, 0]
   joints: {left_hip_pitch: -0.4, left_knee_pitch: 0.7, right_hip_pitch: -0.4, right_knee_pitch: 0.7}
+# The simulation's thresholds: a fall when the torso origin is below 0.35 m (it is at
+# 0.68 m standing, about 0.645 m walking); a foot switch on above 10 N (7 % of the weight).
+fall_height: 0.35
+foot_contact_force: 10

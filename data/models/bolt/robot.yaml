@@ -14,3 +14,7 @@ hip_yaw_joint: ''             # the legs have no yaw joint
 standing:
   base: [0, 0, 0.2705, 0, 0, 0]
   joints: {FL_HAA: -0.3, FL_HFE: 0.785, FL_KFE: -1.571, FR_HAA: 0.3, FR_HFE: 0.785, FR_KFE: -1.571}
+# The simulation's thresholds: a fall when the base is below 0.12 m (half its 0.25 m walking
+# height); a foot switch on above 2 N (16 % of its 12.3 N weight).
+fall_height: 0.12
+foot_contact_force: 2

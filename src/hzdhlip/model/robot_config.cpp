@@ -59,6 +59,11 @@ const Schema<RobotConfig>& robotSchema() {
                const auto b = yaml::numbers(n, at, 6);
                for (int i = 0; i < 6; ++i) x.standing_base[i] = b[i];
              });
+    c.number("fall_height", &R::fall_height, yaml::Range::between(0, 2), "m",
+             "the simulation counts a fall when the torso origin is below this",
+             "half the standing torso height");
+    c.number("foot_contact_force", &R::foot_contact_force, yaml::Range::above(0, 1000), "N",
+             "the simulated foot switches are on above this normal force", "7 % of the robot's weight");
     c.custom("standing.joints", "mapping", "name: angle", "rad", "standing joint angles (others 0)",
              [](R& x, const YAML::Node& n, const Where& at) {
                if (!n.IsMap()) at.fail("expected a mapping joint: angle, got " + yaml::shown(n));
@@ -67,6 +72,12 @@ const Schema<RobotConfig>& robotSchema() {
     return c;
   }();
   return s;
+}
+
+double fallHeight(const RobotConfig& r) { return r.fall_height.value_or(0.5 * r.standing_base[2]); }
+
+double footContactForce(const RobotConfig& r, const dyn::Model& model) {
+  return r.foot_contact_force.value_or(0.07 * model.total_mass * 9.81);
 }
 
 RobotConfig loadRobotConfig(const std::filesystem::path& file) {

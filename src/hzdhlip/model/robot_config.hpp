@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,17 @@ struct RobotConfig {
   // Standing posture: base [x y z roll pitch yaw] and joint angles by name (others 0).
   Eigen::Matrix<double, 6, 1> standing_base = Eigen::Matrix<double, 6, 1>::Zero();
   std::map<std::string, double> standing_joints;
+  // The simulation's fall and foot-switch thresholds for this robot (absent: derived, below).
+  std::optional<double> fall_height;         // the torso origin below this: a fall [m]
+  std::optional<double> foot_contact_force;  // a foot switch is on above this normal force [N]
 
   const FootConfig& foot(Side s) const { return feet[static_cast<int>(s)]; }
 };
+
+// The robot's fall threshold: its file's fall_height, else half the standing torso height [m].
+double fallHeight(const RobotConfig& r);
+// Its foot-switch threshold: its file's foot_contact_force, else 7 % of its weight [N].
+double footContactForce(const RobotConfig& r, const dyn::Model& model);
 
 // Reads and validates a robot file; errors name the file and the key.
 RobotConfig loadRobotConfig(const std::filesystem::path& file);

@@ -39,6 +39,8 @@ int torsoOf(const mjModel* m, const SimSetup& setup) {
 ClosedLoop::ClosedLoop(const SimSetup& setup, const Scenario& scenario)
     : setup_(setup),
       scenario_(scenario),
+      fall_height_(scenario.fall_height.value_or(fallHeight(setup.robot))),
+      contact_force_(scenario.foot_contact_force.value_or(footContactForce(setup.robot, setup.model))),
       world_(scenarioModel(setup, scenario)),
       n_sub_(substepsOf(world_.get(), scenario)),
       torso_(torsoOf(world_.get(), setup)),
@@ -104,7 +106,7 @@ void ClosedLoop::readState(const mjData* d) {
       }
     }
   }
-  for (int s = 0; s < 2; ++s) state_.contact[s] = normal[s] > scenario_.foot_contact_force;
+  for (int s = 0; s < 2; ++s) state_.contact[s] = normal[s] > contact_force_;
   if (estimation_) estimation_->step(world_.get(), d, state_.q, state_.qd, scenario_.metrics_start);
 }
 
@@ -150,8 +152,8 @@ bool ClosedLoop::checkFall(const mjData* d) {
       return fell_ = true;
     }
   }
-  if (d->xpos[3 * torso_ + 2] < scenario_.fall_height) {
-    fall_reason_ = fmt::format("torso below {:.2f} m at t = {:.3f} s", scenario_.fall_height, d->time);
+  if (d->xpos[3 * torso_ + 2] < fall_height_) {
+    fall_reason_ = fmt::format("torso below {:.2f} m at t = {:.3f} s", fall_height_, d->time);
     return fell_ = true;
   }
   return false;

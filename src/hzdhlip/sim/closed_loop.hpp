@@ -87,6 +87,7 @@ class ClosedLoop {
 
   const SimSetup& setup_;
   Scenario scenario_;
+  double fall_height_ = 0, contact_force_ = 0;  // the scenario's, else the robot file's
   MjModelPtr world_;
   int n_sub_ = 1;
   int torso_ = -1;

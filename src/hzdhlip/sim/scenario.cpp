@@ -108,10 +108,11 @@ const Schema<Scenario>& scenarioSchema() {
              "controller ticks per second (zero-order hold between them)");
     c.text("start", &Scenario::start, {"standing"}, "initial posture: the robot file's standing pose, feet on the floor");
     c.number("foot_contact_force", &Scenario::foot_contact_force, Range::above(0, 1000), "N",
-             "the foot switches the controller gets: a foot is in contact while its normal force exceeds this");
+             "the foot switches the controller gets: a foot is in contact while its normal force exceeds this",
+             "the robot file's");
     c.number("fall_height", &Scenario::fall_height,
              Range::between(0, 2, "above the standing torso every run is a fall at t = 0"), "m",
-             "the robot fell when the torso origin is below this");
+             "the robot fell when the torso origin is below this", "the robot file's");
     c.number("metrics_start", &Scenario::metrics_start, Range::between(0, kMaxDuration), "s",
              "the velocity RMSEs from this time on");
     c.custom("push_recovery", "mapping", "{p, v}", "m, m/s", "push recovery thresholds on the pre-impact H-LIP error",

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,10 @@ struct Scenario {
   std::uint64_t seed = 0;            // sensor noise; the rough terrain's seed defaults to it
   double control_rate = 1000.0;      // controller ticks per second [Hz]; a divisor of the physics rate
   std::string start = "standing";    // initial posture: "standing" (the robot file's, feet on the floor)
-  double foot_contact_force = 10.0;  // the simulated foot switches: on above this normal force [N]
-  double fall_height = 0.35;         // the robot fell when the torso origin is below this [m]
+  // The simulated foot switches: on above this normal force [N]; and the robot fell when the
+  // torso origin is below fall_height [m]. Absent: the robot file's (fallHeight() and
+  // footContactForce() of robot_config.hpp).
+  std::optional<double> foot_contact_force, fall_height;
   double metrics_start = 2.0;        // velocity RMSEs from this time on [s]
   double push_recovery_p = 0.02;     // push recovery thresholds on the pre-impact H-LIP error
   double push_recovery_v = 0.1;      //   [m], [m/s], both planes

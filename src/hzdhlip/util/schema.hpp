@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,17 @@ class Schema {
                 [f, r](S& s, const YAML::Node& n, const yaml::Where& at) { s.*f = yaml::number(n, at, r); },
                 [f](const S& s) { return yaml::formatNumber(s.*f); },
                 [f, r](const S& s, const yaml::Where& at) { yaml::checkNumber(s.*f, at, r); }});
+  }
+  // A number that may be absent; `absent` says what is used then (the default's text).
+  Schema& number(std::string key, std::optional<double> S::*f, yaml::Range r, std::string unit, std::string doc,
+                 std::string absent) {
+    const std::string range = r.text() + (r.reason.empty() ? "" : " (" + r.reason + ")");
+    return add({std::move(key), "number", range, std::move(unit), std::move(doc),
+                [f, r](S& s, const YAML::Node& n, const yaml::Where& at) { s.*f = yaml::number(n, at, r); },
+                [f, absent](const S& s) { return (s.*f) ? yaml::formatNumber(*(s.*f)) : absent; },
+                [f, r](const S& s, const yaml::Where& at) {
+                  if (s.*f) yaml::checkNumber(*(s.*f), at, r);
+                }});
   }
   template <class T>
   Schema& integer(std::string key, T S::*f, yaml::Range r, std::string unit, std::string doc) {
