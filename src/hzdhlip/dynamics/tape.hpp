@@ -8,14 +8,18 @@
 //     on which inputs (the Jacobian's pattern), and which input pairs meet in a non-linear
 //     operation (a superset of the pattern of the Hessian of any weighted sum of the
 //     outputs; inputs in none of them enter linearly);
+//   - the Jacobian ∂y/∂x of the non-linear inputs: forward sweeps carrying kChunk tangent
+//     directions, or reverse sweeps carrying kChunk output adjoints, whichever are fewer;
 //   - the Hessian of wᵀy(x) for weights w: a forward sweep carries kChunk tangent directions
-//     (seeded on the non-linear inputs only), a reverse sweep carries the adjoints together
-//     with their tangents; the tangent of input j's adjoint in direction e_i is
-//     ∂²(wᵀy)/∂x_j∂x_i. One sweep pair per kChunk non-linear inputs, each a small multiple of
-//     one evaluation, instead of the O(n²) passes of forward-over-forward.
+//     (seeded on a vertex cover of the Hessian's pattern: q and q̇, not q̈ or λ, in the
+//     dynamics), a reverse sweep carries the adjoints together with their tangents; the
+//     tangent of input j's adjoint in direction e_i is ∂²(wᵀy)/∂x_j∂x_i. One sweep pair per
+//     kChunk seeds, each a small multiple of one evaluation, instead of the O(n²) passes of
+//     forward-over-forward.
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -122,22 +126,60 @@ class Tape {
   }
 
   // H(i, j) = ∂²(wᵀy)/∂x_i∂x_j for i, j in nonlinearInputs() (H is inputs() x inputs(); the
-  // other entries are zero).
+  // other entries are zero). The sweeps are seeded on hessianSeeds() only; by symmetry each
+  // sweep gives the rows and the columns of its seeds, which hold every entry of the pattern.
   void hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& w, Eigen::MatrixXd& H) const {
     H.setZero(inputs_, inputs_);
-    if (nonlinear_.empty()) return;
+    if (seeds_.empty()) return;
     forwardValues(x);
     const int N = size();
     tan_.resize(static_cast<size_t>(N));
     adj_.resize(static_cast<size_t>(N));
     adj_tan_.resize(static_cast<size_t>(N));
-    const int nn = static_cast<int>(nonlinear_.size());
-    for (int start = 0; start < nn; start += kDirections) {
-      const int len = std::min(kDirections, nn - start);
-      forwardTangents(start, len);
+    const int ns = static_cast<int>(seeds_.size());
+    for (int start = 0; start < ns; start += kDirections) {
+      const int len = std::min(kDirections, ns - start);
+      forwardTangents(seeds_, start, len);
       reverse(w);
       for (int j = 0; j < inputs_; ++j) {
-        for (int t = 0; t < len; ++t) H(j, nonlinear_[start + t]) = adj_tan_[j][t];
+        for (int t = 0; t < len; ++t) H(j, seeds_[start + t]) = H(seeds_[start + t], j) = adj_tan_[j][t];
+      }
+    }
+  }
+  // The inputs the Hessian sweeps are seeded on: a vertex cover of the pattern (every entry
+  // (i, j) has i or j in it, every diagonal entry its input). An input left out meets only
+  // seeded inputs, and never itself: q̈ and λ in D(q) q̈ − J(q)ᵀ λ, whose columns are then rows
+  // of the q sweeps.
+  const std::vector<int>& hessianSeeds() const { return seeds_; }
+
+  // y(x) and the columns `cols` (ascending, distinct) of J = ∂y/∂x; the other columns of J
+  // are left as they are (J must be outputs() x inputs() already, or is resized and zeroed).
+  // By whichever needs fewer sweeps of kDirections: forward tangents seeded on `cols`
+  // (ceil(|cols| / kDirections) sweeps) or adjoints seeded on the outputs (ceil(outputs() /
+  // kDirections) sweeps, every column at once).
+  void jacobian(const Eigen::VectorXd& x, const std::vector<int>& cols, Eigen::VectorXd& y, Eigen::MatrixXd& J) const {
+    forwardValues(x);
+    const int m = outputs(), nc = static_cast<int>(cols.size());
+    y.resize(m);
+    for (int r = 0; r < m; ++r) y[r] = outputs_[r] >= 0 ? val_[outputs_[r]] : output_constants_[r];
+    if (J.rows() != m || J.cols() != inputs_) J.setZero(m, inputs_);
+    if (nc == 0) return;
+    tan_.resize(static_cast<size_t>(size()));
+    if ((m + kDirections - 1) / kDirections < (nc + kDirections - 1) / kDirections) {
+      for (int start = 0; start < m; start += kDirections) {
+        const int len = std::min(kDirections, m - start);
+        reverseDirections(start, len);
+        for (int c : cols) {
+          for (int t = 0; t < len; ++t) J(start + t, c) = tan_[c][t];
+        }
+      }
+      return;
+    }
+    for (int start = 0; start < nc; start += kDirections) {
+      const int len = std::min(kDirections, nc - start);
+      forwardTangents(cols, start, len);
+      for (int r = 0; r < m; ++r) {
+        for (int t = 0; t < len; ++t) J(r, cols[start + t]) = outputs_[r] >= 0 ? tan_[outputs_[r]][t] : 0.0;
       }
     }
   }
@@ -174,8 +216,8 @@ class Tape {
     }
   }
 
-  // Tangents of every node in the directions e_{nonlinear_[start + t]}, t < len.
-  void forwardTangents(int start, int len) const {
+  // Tangents of every node in the directions e_{seeds[start + t]}, t < len.
+  void forwardTangents(const std::vector<int>& seeds, int start, int len) const {
     for (size_t i = 0; i < nodes_.size(); ++i) {
       const Node& n = nodes_[i];
       Dir& d = tan_[i];
@@ -183,7 +225,7 @@ class Tape {
         case Op::Input: {
           d.fill(0.0);
           for (int t = 0; t < len; ++t) {
-            if (nonlinear_[start + t] == n.a) d[t] = 1.0;
+            if (seeds[start + t] == n.a) d[t] = 1.0;
           }
           break;
         }
@@ -198,6 +240,38 @@ class Tape {
         case Op::Sin: scale(d, std::cos(val_[n.a]), tan_[n.a]); break;
         case Op::Cos: scale(d, -std::sin(val_[n.a]), tan_[n.a]); break;
         case Op::Sqrt: scale(d, 0.5 / val_[i], tan_[n.a]); break;
+      }
+    }
+  }
+
+  // Adjoints of the outputs first .. first + len − 1 (one direction each) in tan_, from the
+  // outputs back to the inputs: tan_[j][t] = ∂y_{first+t}/∂x_j for the input nodes j.
+  void reverseDirections(int first, int len) const {
+    for (auto& d : tan_) d.fill(0.0);
+    for (int t = 0; t < len; ++t) {
+      if (outputs_[first + t] >= 0) tan_[outputs_[first + t]][t] += 1.0;
+    }
+    for (int i = size() - 1; i >= inputs_; --i) {
+      const Node& n = nodes_[i];
+      const Dir& a = tan_[i];
+      // x̄ += ā p for the partial p = ∂node/∂x.
+      auto give = [&](int x, double p) {
+        Dir& xt = tan_[x];
+        for (int t = 0; t < kDirections; ++t) xt[t] += a[t] * p;
+      };
+      switch (n.op) {
+        case Op::Input: break;
+        case Op::Add: give(n.a, 1.0); give(n.b, 1.0); break;
+        case Op::Sub: give(n.a, 1.0); give(n.b, -1.0); break;
+        case Op::Mul: give(n.a, val_[n.b]); give(n.b, val_[n.a]); break;
+        case Op::Div: give(n.a, 1.0 / val_[n.b]); give(n.b, -val_[i] / val_[n.b]); break;
+        case Op::AddC: give(n.a, 1.0); break;
+        case Op::MulC: give(n.a, n.k); break;
+        case Op::CSub: give(n.a, -1.0); break;
+        case Op::CDiv: give(n.a, -val_[i] / val_[n.a]); break;
+        case Op::Sin: give(n.a, std::cos(val_[n.a])); break;
+        case Op::Cos: give(n.a, -std::sin(val_[n.a])); break;
+        case Op::Sqrt: give(n.a, 0.5 / val_[i]); break;
       }
     }
   }
@@ -338,6 +412,28 @@ class Tape {
     for (int i = 0; i < inputs_; ++i) {
       if (nl[static_cast<size_t>(i)]) nonlinear_.push_back(i);
     }
+    // The seeds: greedily, from the last input back, leave out an input without a diagonal
+    // entry whose neighbours all stay in.
+    std::vector<std::vector<int>> neighbours(static_cast<size_t>(inputs_));
+    std::vector<bool> diagonal(static_cast<size_t>(inputs_), false), seeded = nl;
+    for (const auto& [i, j] : hess_pattern_) {
+      if (i == j) {
+        diagonal[static_cast<size_t>(i)] = true;
+      } else {
+        neighbours[static_cast<size_t>(i)].push_back(j);
+        neighbours[static_cast<size_t>(j)].push_back(i);
+      }
+    }
+    for (int i = inputs_ - 1; i >= 0; --i) {
+      const auto& nb = neighbours[static_cast<size_t>(i)];
+      if (seeded[static_cast<size_t>(i)] && !diagonal[static_cast<size_t>(i)] &&
+          std::all_of(nb.begin(), nb.end(), [&](int j) { return seeded[static_cast<size_t>(j)]; })) {
+        seeded[static_cast<size_t>(i)] = false;
+      }
+    }
+    for (int i = 0; i < inputs_; ++i) {
+      if (seeded[static_cast<size_t>(i)]) seeds_.push_back(i);
+    }
   }
 
   int inputs_ = 0;
@@ -346,7 +442,7 @@ class Tape {
   std::vector<double> output_constants_;
   std::vector<std::vector<int>> deps_;
   std::vector<std::pair<int, int>> hess_pattern_;
-  std::vector<int> nonlinear_;
+  std::vector<int> nonlinear_, seeds_;
   // Sweep storage, reused between calls (a Tape is not for concurrent use).
   mutable std::vector<double> val_, adj_;
   mutable std::vector<Dir> tan_, adj_tan_;

@@ -2,9 +2,9 @@
 // x_b = x[vars] (TOWR's "constraint set", one small class per constraint or cost).
 //
 // Derivatives are exact: a block computes its rows once, as a template on the scalar,
-// and AutoDiffBlock evaluates it in double for values, in forward-mode AD (dyn::jacobian)
-// for its dense local Jacobian ∂g/∂x_b (rows x vars), and on a recorded tape (dyn::Tape,
-// forward-over-reverse) for the Hessian of a weighted sum of its rows. The same tape gives
+// and AutoDiffBlock evaluates it in double for values, and on a recorded tape (dyn::Tape) for
+// its dense local Jacobian ∂g/∂x_b (rows x vars; forward or reverse sweeps) and the Hessian
+// of a weighted sum of its rows (forward-over-reverse). The same tape gives
 // the block's structure: the Jacobian entries that can be non-zero and the Hessian entries
 // of variables that meet in a non-linear operation, derived from the operations rather than
 // sampled. The NLP keeps the local derivatives block by block, so the global Jacobian and
@@ -75,18 +75,13 @@ class AutoDiffBlock : public Block {
   void value(const Eigen::VectorXd& xb, Eigen::VectorXd& g) const final {
     self().template compute<double>(xb, g);
   }
-  // Forward-mode AD over the variables that enter non-linearly; the columns of the others
-  // are constant (they meet no non-linear operation on the tape) and copied from the
-  // recording.
+  // The columns of the variables that enter non-linearly from the tape (forward tangents or
+  // adjoints, whichever takes fewer sweeps); the columns of the others are constant (they meet
+  // no non-linear operation on the tape) and copied from the recording.
   void jacobian(const Eigen::VectorXd& xb, Eigen::VectorXd& g, Eigen::MatrixXd& J) const final {
     const Recorded& r = tape();
     J = r.constant_jacobian;
-    dyn::jacobianColumns(
-        [this](const auto& x, auto& y) {
-          using S = typename std::decay_t<decltype(x)>::Scalar;
-          self().template compute<S>(x, y);
-        },
-        xb, r.ad_columns, g, J);
+    r.tape.jacobian(xb, r.ad_columns, g, J);
   }
   const Structure& structure() const final { return tape().structure; }
   void hessian(const Eigen::VectorXd& xb, const Eigen::VectorXd& w, Eigen::VectorXd& values) const final {

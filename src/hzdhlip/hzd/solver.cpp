@@ -127,7 +127,13 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   opt.SetNumericValue("acceptable_constr_viol_tol", c.constraint_tolerance);
   opt.SetIntegerValue("max_iter", c.max_iterations);
   opt.SetStringValue("mu_strategy", c.mu_strategy);
-  if (c.linear_solver == "mumps") opt.SetIntegerValue("mumps_pivot_order", c.mumps_pivot_order);
+  if (c.linear_solver == "mumps") {
+    opt.SetIntegerValue("mumps_pivot_order", c.mumps_pivot_order);
+    // MUMPS's work space: 20 % above its own estimate instead of IPOPT's 1000 %, which
+    // allocated and faulted in ten times the memory at every factorisation (IPOPT enlarges
+    // it and refactorises should MUMPS run short). The factors are the same.
+    opt.SetIntegerValue("mumps_mem_percent", 20);
+  }
   // Exact bounds: no relaxation, so the point IPOPT returns satisfies them as given.
   opt.SetNumericValue("bound_relax_factor", 0.0);
   if (o.warm_start || o.init_gait) {
