@@ -142,14 +142,17 @@ class Tape {
       forwardTangents(seeds_, start, len);
       reverse(w);
       for (int j = 0; j < inputs_; ++j) {
-        for (int t = 0; t < len; ++t) H(j, seeds_[start + t]) = H(seeds_[start + t], j) = adj_tan_[j][t];
+        for (int t = 0; t < len; ++t) {
+          H(j, seeds_[start + t]) = adj_tan_[j][t];
+          if (!seeded_[static_cast<size_t>(j)]) H(seeds_[start + t], j) = adj_tan_[j][t];
+        }
       }
     }
   }
   // The inputs the Hessian sweeps are seeded on: a vertex cover of the pattern (every entry
   // (i, j) has i or j in it, every diagonal entry its input). An input left out meets only
   // seeded inputs, and never itself: q̈ and λ in D(q) q̈ − J(q)ᵀ λ, whose columns are then rows
-  // of the q sweeps.
+  // of the q sweeps. An entry of two seeds is taken from the column of the smaller one.
   const std::vector<int>& hessianSeeds() const { return seeds_; }
 
   // y(x) and the columns `cols` (ascending, distinct) of J = ∂y/∂x; the other columns of J
@@ -434,6 +437,7 @@ class Tape {
     for (int i = 0; i < inputs_; ++i) {
       if (seeded[static_cast<size_t>(i)]) seeds_.push_back(i);
     }
+    seeded_ = seeded;
   }
 
   int inputs_ = 0;
@@ -443,6 +447,7 @@ class Tape {
   std::vector<std::vector<int>> deps_;
   std::vector<std::pair<int, int>> hess_pattern_;
   std::vector<int> nonlinear_, seeds_;
+  std::vector<bool> seeded_;
   // Sweep storage, reused between calls (a Tape is not for concurrent use).
   mutable std::vector<double> val_, adj_;
   mutable std::vector<Dir> tan_, adj_tan_;
