@@ -77,6 +77,8 @@ void evaluateJacobian(benchmark::State& st, bool coarse) {
   const Eigen::VectorXd x = kinematicGuess(p);
   Eigen::VectorXd g;
   Eigen::MatrixXd J;
+  // The blocks record their tapes on first use: not timed.
+  for (const auto& b : p.constraints()) b->jacobian(b->gather(x), g, J);
   for (auto _ : st) {
     for (const auto& b : p.constraints()) b->jacobian(b->gather(x), g, J);
     benchmark::DoNotOptimize(J.data());
@@ -91,6 +93,9 @@ void evaluateHessian(benchmark::State& st, bool coarse) {
   const GaitProblem p(adam(), c, 0.2);
   const Eigen::VectorXd x = kinematicGuess(p);
   Eigen::VectorXd h;
+  // The blocks record their tapes on first use: not timed.
+  for (const auto& b : p.constraints()) b->hessian(b->gather(x), Eigen::VectorXd::Ones(b->rows()), h);
+  for (const auto& b : p.costs()) b->hessian(b->gather(x), Eigen::VectorXd::Ones(1), h);
   for (auto _ : st) {
     for (const auto& b : p.constraints()) b->hessian(b->gather(x), Eigen::VectorXd::Ones(b->rows()), h);
     for (const auto& b : p.costs()) b->hessian(b->gather(x), Eigen::VectorXd::Ones(1), h);
