@@ -5,6 +5,7 @@
 // contains every non-zero; and the elementary operations against closed forms.
 #include <gtest/gtest.h>
 
+#include <numeric>
 #include <random>
 
 #include "hzdhlip/dynamics/algorithms.hpp"
@@ -137,8 +138,27 @@ TEST_P(TapeDynamics, HessianMatchesFiniteDifferencesOfTheJacobian) {
   EXPECT_LE(outside.cwiseAbs().maxCoeff(), 1e-6 * scale);
   // q̈ enters linearly: no (q̈, q̈) entry.
   for (const auto& [i, j] : t.hessianPattern()) EXPECT_FALSE(i >= 2 * n && j >= 2 * n) << i << ", " << j;
+  // The Hessian's seeds cover its pattern.
+  const auto& seeds = t.hessianSeeds();
+  auto seeded = [&](int i) { return std::binary_search(seeds.begin(), seeds.end(), i); };
+  for (const auto& [i, j] : t.hessianPattern()) EXPECT_TRUE(seeded(i) || seeded(j)) << i << ", " << j;
   // And every Jacobian non-zero is in the derived dependencies.
   jacobian(f, x, yd, J);
+  // The tape's Jacobian equals forward mode, by reverse sweeps (all columns: 3n non-linear
+  // inputs against n + 18 rows on ADAM) and by forward sweeps (the first 3 columns).
+  {
+    Eigen::MatrixXd Jt;
+    Eigen::VectorXd yt;
+    std::vector<int> all(3 * n);
+    std::iota(all.begin(), all.end(), 0);
+    t.jacobian(x, all, yt, Jt);
+    EXPECT_LE((Jt - J).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, J.cwiseAbs().maxCoeff())) << GetParam().name;
+    EXPECT_LE((yt - yd).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, yd.cwiseAbs().maxCoeff()));
+    Jt.setZero(J.rows(), J.cols());
+    t.jacobian(x, {0, 1, 2}, yt, Jt);
+    EXPECT_LE((Jt.leftCols(3) - J.leftCols(3)).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, J.cwiseAbs().maxCoeff()));
+    EXPECT_EQ(Jt.rightCols(3 * n - 3).cwiseAbs().maxCoeff(), 0.0);
+  }
   for (int r = 0; r < J.rows(); ++r) {
     const auto& dep = t.dependencies(r);
     for (int c = 0; c < J.cols(); ++c) {
