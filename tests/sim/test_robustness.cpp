@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <utility>
 
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/sim/simulator.hpp"
@@ -88,6 +89,29 @@ TEST(SimRobustness, BundledLateralPushWithTheKalmanEstimatorWithinFourSteps) {
   EXPECT_LE(r.pushes[0].recovery_steps, 4);
   EXPECT_GT(r.est_position_rms, 0.0);
   EXPECT_LT(r.est_velocity_rms, 0.03);
+}
+
+// Step timing (stepping.timing): a 12 N s lateral push (120 N x 0.1 s, twice the paper's)
+// while walking in place, either way at one of the held-out phases of push_lateral_12ns.yaml,
+// where the step law asks for more than the lateral bounds allow. With the defaults the robot survives
+// (measured: recovered in 12 and 10 steps); with the step's end fixed (timing min = max = 1) it
+// falls at both, so the choice of the step time is what saves it.
+TEST(SimRobustness, TwelveNewtonSecondLateralPushesSurvivedByChoosingTheStepTime) {
+  for (const auto& [t, fy] : {std::pair{5.0, 120.0}, std::pair{5.0, -120.0}}) {
+    YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "push_lateral.yaml").string());
+    y["pushes"][0]["t"] = t;
+    y["pushes"][0]["force"][1] = fy;
+    const Scenario with = parseScenario(YAML::Dump(y), "push_12ns");
+    y["controller"]["stepping"]["timing"]["min"] = 1.0;
+    y["controller"]["stepping"]["timing"]["max"] = 1.0;
+    const Scenario without = parseScenario(YAML::Dump(y), "push_12ns_fixed_time");
+    const SimResult r = simulate(setup(), with);
+    EXPECT_FALSE(r.fell) << "push at t = " << t << ", " << fy << " N: " << r.fall_reason;
+    ASSERT_EQ(r.pushes.size(), 1u);
+    testing::expectPushReachedTheRobot(r.pushes[0], with);
+    EXPECT_TRUE(r.pushes[0].recovered) << "push at t = " << t << ", " << fy << " N";
+    EXPECT_TRUE(simulate(setup(), without).fell) << "push at t = " << t << ", " << fy << " N, fixed step time";
+  }
 }
 
 // The bundled rough-terrain scenario (0.11 m pile of 1-2 cm mats, Kalman estimator, default

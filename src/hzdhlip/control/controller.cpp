@@ -41,6 +41,7 @@ void Controller::reset(const RobotState& s) {
   d.started = true;
   d.t_prev = s.t;
   d.new_step = true;
+  d.retimed = false;
   d.warned_clamp = false;
   d.com_z_jump = d.swing_z_jump = 0;
   d.uneven_left = m.cfg.uneven_steps == 0 ? 1 : 0;  // steps 0: uneven everywhere

@@ -73,6 +73,12 @@ void steppingKeys(Schema<C>& c) {
   c.number("stepping.y_max", &C::step_y_max, Range::any(), "m", "... and at most this far (> y_min)");
   c.number("stepping.time_adaptation", &C::step_time_adaptation, unit(), "",
            "the H-LIP's T_S follows the measured touchdown phase by this fraction per step; 0: off");
+  c.number("stepping.timing.min", &C::step_timing_min, Range::between(0.1, 1.0), "",
+           "a step may end this early, as a fraction of the expected step time, when its step saturates");
+  c.number("stepping.timing.max", &C::step_timing_max, Range::between(1.0, 3.0), "",
+           "... or this late (min = max = 1: the step time is not chosen)");
+  c.number("stepping.timing.min_remaining", &C::step_timing_min_remaining, nonNegative(), "s",
+           "a chosen step end is at least this far ahead");
   c.number("stepping.integral.gain_x", &C::step_integral_gain, nonNegative(), "m/(m/s)",
            "sagittal integral action per step on the pre-impact v_x error; 0: off");
   c.number("stepping.integral.error_max_x", &C::step_integral_error_max, nonNegative(), "m/s", "its error clip");

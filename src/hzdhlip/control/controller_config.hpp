@@ -55,6 +55,13 @@ struct ControllerConfig {
   // contact touchdown by this fraction of the difference; 0: off, T_S = the gait's period).
   // The swing x/y then end at that phase too (if earlier than τ = 1).
   double step_time_adaptation = 0.3;  // filter gain per step, in [0, 1]
+  // Step timing (stage_stepping.cpp): each tick the step's end is chosen within
+  // [timing_min, timing_max] × the expected step time, and at least timing_min_remaining
+  // ahead: the nominal time unless the step law's lateral ℓ_R,y exceeds its bounds, else the
+  // time that brings it nearest to them. timing_min = timing_max = 1: off.
+  double step_timing_min = 0.7;
+  double step_timing_max = 1.6;
+  double step_timing_min_remaining = 0.1;   // [s]
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]
   // --- swing ---------------------------------------------------------------------------

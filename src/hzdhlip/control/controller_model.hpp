@@ -106,6 +106,10 @@ struct ControllerData {
   int uneven_left = 0;           // steps the ground still counts as uneven (touchdown.uneven)
   bool uneven() const { return uneven_left > 0; }
   Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offsets (x; y in left-stance sign, mirrored)
+  // Step timing: once this step's end has been moved, τ = anchor_tau + (t − anchor_t) · phase_rate.
+  bool retimed = false;
+  double anchor_tau = 0, anchor_t = 0, phase_rate = 0;
+  double step_end = 0;  // the chosen end of this step, from its start [s]
 
   // This tick's intermediate results, written by one stage and read by the later ones.
   struct Tick {
@@ -116,6 +120,7 @@ struct ControllerData {
     Eigen::Vector3d p_st = Eigen::Vector3d::Zero(), p_sw = Eigen::Vector3d::Zero();  // feet (world)
     Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_v = Eigen::Vector3d::Zero();  // COM (world)
     double tau = 0, tc = 0;      // phase, and the phase clamped to [0, 1]
+    double Tp = 0;               // time per unit of phase: T, or 1 / phase_rate once retimed [s]
     int side = 0;                // stance side (Side as int)
     bool right = false;
     double mir = 1;              // sign of lateral quantities in this stance

@@ -1,10 +1,14 @@
 // Controller stage: stepping, the H-LIP step-length regulators (paper Sec. III-B).
 // Per horizontal direction d (x: P1 orbit at the gait's v_x; y: P2 orbit at the commanded
 // v_y and width W), with z_R⁻ the robot's state predicted to the end of the step by the
-// H-LIP's closed form over the remaining time T_S − (t − t_step_start):
+// H-LIP's closed form over the remaining time T_end − (t − t_step_start):
 //   ℓ_R = ℓ_H + K (z_R⁻ − z_H⁻) + b_d                         (eq:hlip_step_controller)
 // K the blended deadbeat gain with its entries scaled by stepping.gain_scale_x/_y (re-computed for the
-// adapted step time T_S · τ_td), b_d the integral offsets (stage_touchdown.cpp). Then
+// adapted step time T_S · τ_td, as are the orbit z_H, ℓ_H), b_d the integral offsets
+// (stage_touchdown.cpp). Step timing: T_end = T_S · τ_td while ℓ_R,y is within its bounds
+// below; when it is not, T_end is moved within [timing.min, timing.max] · T_S · τ_td (at least
+// timing.min_remaining ahead) to where ℓ_R,y exceeds them least, and the gait phase τ is
+// re-timed to reach τ_td at T_end (stage_touchdown.cpp). Then
 //   low-pass  ℓ ← ℓ + dt / (filter_time + dt) · (ℓ_R − ℓ)   (restarted each step, held
 //             after τ = 1)
 //   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max].
@@ -16,25 +20,10 @@
 namespace hzdhlip::control {
 namespace {
 
-// ℓ_R from the H-LIP's orbit and prediction: writes the nominal orbit, z_R⁻ and step_raw.
-void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) {
+// The H-LIP step law ℓ_R for the step ending t_rem from now: writes pre_impact_p/v, step_raw.
+void stepLaw(const ControllerModel& m, ControllerData& d, const Hlip& hl, double t_rem) {
   ControllerStatus& st = d.st;
-  ControllerData::Tick& k = d.tick;
-  // With step-time adaptation the H-LIP's step time is when the foot is expected to land.
-  const double Th = k.T * st.touchdown_phase;
-  st.hlip_period = Th;
-  HlipParams hp;
-  hp.z0 = k.z0;
-  hp.t_ssp = Th;
-  const Hlip hl(hp);
-  if (m.retime_gain) k.K = hl.deadbeatGain();
-  const double t_rem = Th - (s.t - st.t_step_start);
-  const HlipOrbitState p1 = hl.orbitP1(st.gait_vx);
-  const HlipP2Orbit p2 = hl.orbitP2(k.cmd.vy, k.width);
-  const HlipOrbitState& py = k.right ? p2.right : p2.left;
-  st.nominal_p = {p1.p, py.p};
-  st.nominal_v = {p1.v, py.v};
-  st.step_nominal = {p1.u, py.u};
+  const ControllerData::Tick& k = d.tick;
   for (int dir = 0; dir < 2; ++dir) {
     const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[dir], st.com_vel[dir], t_rem);
     st.pre_impact_p[dir] = z[0];
@@ -43,6 +32,78 @@ void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) 
                                         k.K.cwiseProduct(m.cfg.gain_scale.row(dir))) +
                        (dir == 0 ? 1.0 : k.mir) * d.step_bias[dir];
   }
+}
+
+// How far the lateral step ℓ_y lies outside its bounds, either of them [m]. (The sagittal
+// bound is not counted: with it, sagittal pushes fell more often; with the outer lateral
+// bound alone, 12 N s lateral pushes did: docs/controller.md, "Step timing".)
+double excess(const ControllerConfig& cfg, const Eigen::Vector2d& l, double mir) {
+  return std::abs(mir * l.y() - std::clamp(mir * l.y(), -cfg.step_y_max, -cfg.step_y_min));
+}
+
+// Step timing: the step's end Th (from its start) within [timing_min, timing_max] × Th_nom and
+// at least timing_min_remaining ahead. The nominal Th_nom while ℓ_R,y is within its bounds,
+// else the candidate (16 between the limits) whose ℓ_R,y exceeds them least (ties within
+// 0.1 mm: nearest Th_nom).
+double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& hl, double elapsed, double Th_nom) {
+  const ControllerConfig& cfg = m.cfg;
+  const ControllerData::Tick& k = d.tick;
+  const double lo = std::max(cfg.step_timing_min * Th_nom, elapsed + cfg.step_timing_min_remaining);
+  const double hi = cfg.step_timing_max * Th_nom;
+  // Within timing_min_remaining of the step's end, the end is kept.
+  const double end = d.retimed ? d.step_end : Th_nom;
+  if (hi <= lo || end - elapsed < cfg.step_timing_min_remaining || k.tau >= d.st.touchdown_phase) return end;
+  stepLaw(m, d, hl, Th_nom - elapsed);
+  double best = Th_nom, best_ex = excess(cfg, d.st.step_raw, k.mir);
+  if (best_ex == 0) return Th_nom;
+  constexpr int kCandidates = 16;
+  constexpr double kTie = 1e-4;  // m: excesses this close count as equal
+  for (int i = 0; i < kCandidates; ++i) {
+    const double Th = lo + (hi - lo) * i / (kCandidates - 1);
+    stepLaw(m, d, hl, Th - elapsed);
+    const double ex = excess(cfg, d.st.step_raw, k.mir);
+    if (ex < best_ex - kTie || (ex <= best_ex + kTie && std::abs(Th - Th_nom) < std::abs(best - Th_nom))) {
+      best = Th;
+      best_ex = ex;
+    }
+  }
+  return best;
+}
+
+// The phase rate that brings τ to the expected touchdown phase at the chosen end Th.
+void retime(ControllerData& d, double t, double elapsed, double Th) {
+  ControllerData::Tick& k = d.tick;
+  const double left = Th - elapsed;
+  d.retimed = true;
+  d.step_end = Th;
+  d.anchor_tau = k.tau;
+  d.anchor_t = t;
+  d.phase_rate = k.tau < d.st.touchdown_phase && left > 0 ? (d.st.touchdown_phase - k.tau) / left : 1.0 / k.T;
+  k.Tp = 1.0 / d.phase_rate;
+}
+
+// ℓ_R from the H-LIP's orbit and prediction: writes the nominal orbit, z_R⁻ and step_raw.
+void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) {
+  ControllerStatus& st = d.st;
+  ControllerData::Tick& k = d.tick;
+  // With step-time adaptation the H-LIP's step time is when the foot is expected to land.
+  const double Th_nom = k.T * st.touchdown_phase;
+  HlipParams hp;
+  hp.z0 = k.z0;
+  hp.t_ssp = Th_nom;
+  const Hlip hl(hp);
+  if (m.retime_gain) k.K = hl.deadbeatGain();
+  const HlipOrbitState p1 = hl.orbitP1(st.gait_vx);
+  const HlipP2Orbit p2 = hl.orbitP2(k.cmd.vy, k.width);
+  const HlipOrbitState& py = k.right ? p2.right : p2.left;
+  st.nominal_p = {p1.p, py.p};
+  st.nominal_v = {p1.v, py.v};
+  st.step_nominal = {p1.u, py.u};
+  const double elapsed = s.t - st.t_step_start;
+  const double Th = chooseStepTime(m, d, hl, elapsed, Th_nom);
+  if (Th != Th_nom || d.retimed) retime(d, s.t, elapsed, Th);
+  st.hlip_period = Th;
+  stepLaw(m, d, hl, Th - elapsed);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ void stageSwingFoot(const ControllerModel& m, ControllerData& d) {
   const ControllerConfig& cfg = m.cfg;
   ControllerStatus& st = d.st;
   ControllerData::Tick& k = d.tick;
-  const double tau = k.tau, T = k.T;
+  const double tau = k.tau, T = k.Tp;
   const double tc = std::clamp(tau, 0.0, 1.0);
   k.tc = tc;
   k.xy_end = cfg.step_time_adaptation > 0 ? std::min(1.0, st.touchdown_phase) : 1.0;

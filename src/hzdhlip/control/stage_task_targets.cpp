@@ -23,7 +23,7 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
   tg.com.head<2>() = k.com.head<2>();
   tg.com.z() = k.p_st.z() + d.out(kComZ, k.tc);
   // Height transition: the COM height moves from the last stance level to the new one.
-  k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.T) : Fade{0, 0};
+  k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.Tp) : Fade{0, 0};
   tg.com.z() += k.com_fade.value;
   d.com_z_ref = tg.com.z();
   d.have_com_z_ref = true;
@@ -34,7 +34,7 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
 
 void taskRates(ControllerData& d) {
   const ControllerData::Tick& k = d.tick;
-  const double T = k.T;
+  const double T = k.Tp;
   IkRates& rt = d.rates[k.side];
   rt.stance_foot.setZero();
   const Eigen::Vector2d rel(k.sx.p, k.sy.p);
@@ -50,7 +50,7 @@ void taskRates(ControllerData& d) {
 void jointTasks(const ControllerModel& m, ControllerData& d, const RobotState& s) {
   const ControllerConfig& cfg = m.cfg;
   const ControllerData::Tick& k = d.tick;
-  const double T = k.T, tau = k.tau, tc = k.tc, yaw_rate = k.cmd.yaw_rate;
+  const double T = k.Tp, tau = k.tau, tc = k.tc, yaw_rate = k.cmd.yaw_rate;
   IkTargets& tg = d.targets[k.side];
   IkRates& rt = d.rates[k.side];
   const double yaw_err = wrapAngle(k.yaw_meas - tg.torso_rpy.z());  // torso yaw error [rad]

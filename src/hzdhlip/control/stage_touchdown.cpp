@@ -77,6 +77,7 @@ void touchdown(const ControllerModel& m, ControllerData& d, double t, double tau
   d.stance_yaw_td = hy >= 0 ? q[hy] : 0.0;
   d.heading_td = st.heading;
   d.new_step = true;
+  d.retimed = false;
 }
 
 }  // namespace
@@ -86,7 +87,7 @@ void stageTouchdown(const ControllerModel& m, ControllerData& d, const RobotStat
   ControllerStatus& st = d.st;
   ControllerData::Tick& k = d.tick;
   const int sti = static_cast<int>(st.stance);
-  double tau = (s.t - st.t_step_start) / k.T;
+  double tau = d.retimed ? d.anchor_tau + (s.t - d.anchor_t) * d.phase_rate : (s.t - st.t_step_start) / k.T;
   const bool contact = s.contact_known ? s.contact[1 - sti]
                                        : (k.p_sw.z() - k.p_st.z() < cfg.touchdown_height &&
                                           dyn::frameVelocity(d.kin, *m.foot[1 - sti]).z() <= 0.0);
@@ -99,6 +100,7 @@ void stageTouchdown(const ControllerModel& m, ControllerData& d, const RobotStat
     std::swap(k.p_st, k.p_sw);
     tau = 0.0;
   }
+  k.Tp = d.retimed ? 1.0 / d.phase_rate : k.T;
   k.side = static_cast<int>(st.stance);
   k.right = st.stance == Side::Right;
   k.mir = k.right ? -1.0 : 1.0;
