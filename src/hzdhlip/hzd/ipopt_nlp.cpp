@@ -7,6 +7,7 @@
 #include <map>
 
 #include "hzdhlip/util/clock.hpp"
+#include "hzdhlip/util/parallel.hpp"
 
 namespace hzdhlip::hzd {
 namespace {
@@ -48,6 +49,7 @@ GaitNlp::GaitNlp(const GaitProblem& problem, const Eigen::VectorXd& x0, Iteratio
   Eigen::MatrixXd J;
   for (size_t b = 0; b < blocks.size(); ++b) {
     const Block& blk = *blocks[b];
+    jac_offset_.push_back(static_cast<int>(jac_rows_.size()));
     // Row scaling from the initial Jacobian, in scaled variables.
     blk.jacobian(blk.gather(x0_), g, J);
     for (int r = 0; r < blk.rows(); ++r) {
@@ -79,6 +81,7 @@ GaitNlp::GaitNlp(const GaitProblem& problem, const Eigen::VectorXd& x0, Iteratio
   };
   for (const auto& blk : blocks) addHessian(*blk);
   for (const auto& c : p_.costs()) addHessian(*c);
+  hess_local_.resize(hess_target_.size());
 }
 
 bool GaitNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -170,23 +173,25 @@ bool GaitNlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::In
   Timer t(eval_seconds_, eval_cpu_seconds_);
   const Eigen::VectorXd xv = asVector(x, n);
   const auto& blocks = p_.constraints();
-  Eigen::VectorXd g;
-  Eigen::MatrixXd J;
-  int e = 0;
-  bool finite = true;
-  for (size_t b = 0; b < blocks.size(); ++b) {
+  // The blocks on two threads, each writing its own range of values.
+  std::vector<char> missed(blocks.size(), 0), finite(blocks.size(), 1);
+  parallelFor(static_cast<int>(blocks.size()), [&](int b) {
+    Eigen::VectorXd g;
+    Eigen::MatrixXd J;
     blocks[b]->jacobian(blocks[b]->gather(xv), g, J);
     double in_pattern = 0;
+    int e = jac_offset_[b];
     for (const Entry& en : pattern_[b]) {
       values[e++] = J(en.r, en.c);
       in_pattern += std::abs(J(en.r, en.c));
     }
     // Cheap check that nothing fell outside the detected pattern.
     const double total = J.cwiseAbs().sum();
-    if (total > in_pattern * (1 + 1e-12) + 1e-300) ++pattern_misses_;
-    finite = finite && J.allFinite();
-  }
-  return finite;
+    missed[b] = total > in_pattern * (1 + 1e-12) + 1e-300;
+    finite[b] = J.allFinite();
+  });
+  pattern_misses_ += std::count(missed.begin(), missed.end(), 1);
+  return std::all_of(finite.begin(), finite.end(), [](char f) { return f; });
 }
 
 bool GaitNlp::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
@@ -200,23 +205,27 @@ bool GaitNlp::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number
     return true;
   }
   Timer t(eval_seconds_, eval_cpu_seconds_);
-  std::fill(values, values + nele_hess, 0.0);
   const Eigen::VectorXd xv = asVector(x, n);
-  Eigen::VectorXd w, h;
-  size_t target = 0;
-  auto accumulate = [&](const Block& blk) {
-    const std::vector<int>& to = hess_target_[target++];
-    if (to.empty() || w.cwiseAbs().maxCoeff() == 0.0) return;
-    blk.hessian(blk.gather(xv), w, h);
-    for (size_t e = 0; e < to.size(); ++e) values[to[e]] += h[static_cast<Eigen::Index>(e)];
-  };
   const auto& blocks = p_.constraints();
-  for (size_t b = 0; b < blocks.size(); ++b) {
-    w = asVector(lambda + p_.rowOffset(b), blocks[b]->rows());
-    accumulate(*blocks[b]);
+  const auto& costs = p_.costs();
+  // Each block's local Hessian on two threads (constraints weighted by their multipliers,
+  // costs by obj_factor), then summed into the global entries on this one.
+  const int nc = static_cast<int>(blocks.size()), nb = nc + static_cast<int>(costs.size());
+  std::vector<char> used(nb, 0);
+  parallelFor(nb, [&](int b) {
+    const Block& blk = b < nc ? *blocks[b] : *costs[b - nc];
+    const Eigen::VectorXd w = b < nc ? Eigen::VectorXd(asVector(lambda + p_.rowOffset(b), blk.rows()))
+                                     : Eigen::VectorXd::Constant(1, obj_factor);
+    if (hess_target_[b].empty() || w.cwiseAbs().maxCoeff() == 0.0) return;
+    blk.hessian(blk.gather(xv), w, hess_local_[b]);
+    used[b] = 1;
+  });
+  std::fill(values, values + nele_hess, 0.0);
+  for (int b = 0; b < nb; ++b) {
+    if (!used[b]) continue;
+    const std::vector<int>& to = hess_target_[b];
+    for (size_t e = 0; e < to.size(); ++e) values[to[e]] += hess_local_[b][static_cast<Eigen::Index>(e)];
   }
-  w = Eigen::VectorXd::Constant(1, obj_factor);
-  for (const auto& c : p_.costs()) accumulate(*c);
   return std::all_of(values, values + nele_hess, [](double v) { return std::isfinite(v); });
 }
 

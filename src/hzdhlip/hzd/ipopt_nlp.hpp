@@ -6,7 +6,8 @@
 // Hessian of the Lagrangian σ ∇²f + Σ λ_r ∇²g_r (with hessian: exact): every block's
 // Hessian entries (from its tape, forward-over-reverse) mapped to the lower triangle of the
 // global matrix once; entries that several blocks share are one IPOPT entry, the blocks'
-// values summed into it. With hessian: limited-memory IPOPT's quasi-Newton is used instead
+// values summed into it. The blocks' Jacobians and Hessians are evaluated on two threads
+// (util/parallel.hpp), each block on one of them. With hessian: limited-memory IPOPT's quasi-Newton is used instead
 // and eval_h is not called.
 //
 // Scaling (nlp_scaling_method user-scaling): variable i is scaled by 1 / typical_i
@@ -98,10 +99,12 @@ class GaitNlp : public Ipopt::TNLP {
   IterationCallback callback_;
   std::vector<std::vector<Entry>> pattern_;  // per constraint block
   std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> jac_offset_;  // per constraint block: its first entry in jac_rows_
   // Hessian: global lower-triangle entries, and for every block (constraints, then costs)
   // the global entry of each of its local Hessian entries.
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<std::vector<int>> hess_target_;
+  std::vector<Eigen::VectorXd> hess_local_;  // per block: its local Hessian entries (scratch)
   Eigen::VectorXd zl0_, zu0_, lambda0_, zl_final_, zu_final_, lambda_final_;
   Eigen::VectorXd row_scale_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
