@@ -81,6 +81,7 @@ RunFn setupGait(CLI::App& sub) {
       j["constraint_violation"] = s.constraint_violation;
       j["violation_where"] = s.violation_where;
       j["cost"] = s.cost;
+      j["posture_cost"] = s.posture_cost;
       j["vx"] = o->vx;
       j["variables"] = s.variables;
       j["constraints"] = s.constraints;

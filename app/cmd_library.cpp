@@ -132,6 +132,7 @@ RunFn setupLibrary(CLI::App& sub) {
                          {"eval_cpu_seconds", e.solution.eval_cpu_seconds},
                          {"constraint_violation", e.solution.constraint_violation},
                          {"cost", e.solution.cost},
+                         {"posture_cost", e.solution.posture_cost},
                          {"warm_started", e.warm_started},
                          {"warm_from", e.warm_started ? nlohmann::json(e.warm_vx) : nlohmann::json(nullptr)},
                          {"retried_cold", e.retried_cold}});

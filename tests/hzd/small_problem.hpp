@@ -13,7 +13,7 @@ inline const Biped& adam() {
   return b;
 }
 
-// With every optional constraint on, so that the derivative tests cover their blocks.
+// With every optional constraint and cost term on, so that the derivative tests cover their blocks.
 inline HzdConfig smallConfig() {
   HzdConfig c;
   c.intervals = 2;
@@ -24,6 +24,7 @@ inline HzdConfig smallConfig() {
   c.shin = HzdConfig::ShinClearance{0.3, 0.7, 0.01};
   c.torso_pitch_min = -0.1;
   c.torso_pitch_max = 0.3;
+  c.weight_posture = 0.1;
   return c;
 }
 

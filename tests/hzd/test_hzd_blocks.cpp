@@ -9,6 +9,7 @@
 #include <set>
 
 #include "hzdhlip/hzd/config.hpp"
+#include "hzdhlip/hzd/costs.hpp"
 #include "hzdhlip/hzd/initial_guess.hpp"
 #include "hzdhlip/hzd/library.hpp"
 #include "hzdhlip/hzd/problem.hpp"
@@ -84,9 +85,57 @@ TEST(HzdDerivatives, EveryBlockMatchesFiniteDifferences) {
   // All constraint kinds were covered.
   for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "friction", "swing_foot",
                         "com_tracking", "collocation", "impact", "impulse_friction", "relabel", "touchdown",
-                        "hlip_pre_impact", "touchdown_approach", "shin", "cost"}) {
+                        "hlip_pre_impact", "touchdown_approach", "shin", "cost", "posture"}) {
     EXPECT_TRUE(kinds.count(k)) << "no block of kind " << k;
   }
+}
+
+// The posture term on ADAM: the arms and hip yaws, zero at the standing posture, and
+// w / K · Σ d_j² with gradient 2 w / K · d_j and Hessian 2 w / K · I off it (s = 1 rad).
+TEST(HzdCost, PostureTermHoldsArmsAndHipYawsNearStanding) {
+  const Biped& b = adam();
+  std::set<std::string> names;
+  for (int j : postureJoints(b)) names.insert(b.model.coordinate_names[j]);
+  EXPECT_EQ(names, (std::set<std::string>{"left_hip_yaw", "right_hip_yaw", "left_shoulder_yaw", "left_shoulder_pitch",
+                                          "left_elbow_pitch", "right_shoulder_yaw", "right_shoulder_pitch",
+                                          "right_elbow_pitch"}));
+  HzdConfig c = smallConfig();
+  c.weight_posture = 0.3;
+  const GaitProblem p(b, c, 0.2);
+  const VariableLayout& L = p.layout();
+  const int k = 1;
+  const PostureCost cost(b, L, k, c.weight_posture);
+  ASSERT_EQ(cost.vars().size(), 8u);
+
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(L.size());
+  x.segment(L.q(k), L.n) = b.standing;
+  Eigen::VectorXd g, w = Eigen::VectorXd::Ones(1), h;
+  cost.value(cost.gather(x), g);
+  EXPECT_EQ(g[0], 0.0);
+
+  const double d[2] = {0.5, -0.2};  // on the first two posture joints
+  x[cost.vars()[0]] += d[0];
+  x[cost.vars()[1]] += d[1];
+  const double a = c.weight_posture / L.nodes();
+  Eigen::MatrixXd J;
+  cost.jacobian(cost.gather(x), g, J);
+  EXPECT_NEAR(g[0], a * (d[0] * d[0] + d[1] * d[1]), 1e-15);
+  EXPECT_NEAR(J(0, 0), 2 * a * d[0], 1e-15);
+  EXPECT_NEAR(J(0, 1), 2 * a * d[1], 1e-15);
+  EXPECT_EQ(J(0, 2), 0.0);
+  cost.hessian(cost.gather(x), w, h);
+  const auto& pattern = cost.structure().hessian;
+  ASSERT_EQ(pattern.size(), 8u);  // the diagonal only
+  for (size_t e = 0; e < pattern.size(); ++e) {
+    EXPECT_EQ(pattern[e].first, pattern[e].second);
+    EXPECT_NEAR(h[static_cast<Eigen::Index>(e)], 2 * a, 1e-15);
+  }
+  // The problem's posture share: only node k is off standing (ADAM stands with its arms and
+  // hip yaws at 0); weight 0 adds no term.
+  EXPECT_NEAR(p.postureCost(x), g[0], 1e-15);
+  c.weight_posture = 0;
+  EXPECT_EQ(GaitProblem(b, c, 0.2).postureCost(x), 0.0);
+  EXPECT_EQ(GaitProblem(b, c, 0.2).costs().size(), static_cast<size_t>(L.nodes()));
 }
 
 // The kinematic guess puts the stance foot at the origin, the COM on the H-LIP flow and

@@ -81,7 +81,8 @@ TEST(HzdDerivatives, EveryBlockHessianMatchesFiniteDifferencesOfItsJacobian) {
   // The non-linear kinds were covered; the linear ones (collocation, friction, swing
   // progress) have no Hessian entries.
   for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "swing_foot", "com_tracking",
-                        "impact", "relabel", "touchdown", "hlip_pre_impact", "touchdown_approach", "shin", "cost"}) {
+                        "impact", "relabel", "touchdown", "hlip_pre_impact", "touchdown_approach", "shin", "cost",
+                        "posture"}) {
     EXPECT_TRUE(with_hessian.count(k)) << "no Hessian entries in blocks of kind " << k;
   }
   for (const char* k : {"collocation", "friction", "impulse_friction", "swing_progress"}) {

@@ -94,6 +94,8 @@ const Schema<C>& hzdSchema() {
     // Cost
     c.number("weight_torque", &C::weight_torque, kNonNegative, "", "weight of the torque term");
     c.number("weight_cot", &C::weight_cot, kNonNegative, "", "weight of the cost of transport");
+    c.number("weight_posture", &C::weight_posture, kNonNegative, "",
+             "weight of the posture term: the mean over nodes of Σ ((q_j − q_j,stand) / 1 rad)² over the arm joints and hip yaws (0: none)");
     c.number("cot_min_distance", &C::cot_min_distance, kPositive, "m", "d_min of the CoT term");
     c.number("cot_smoothing", &C::cot_smoothing, kPositive, "W", "ε of the CoT term's smoothed absolute power sqrt(p² + ε²) − ε");
     // Solver

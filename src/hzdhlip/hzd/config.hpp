@@ -71,8 +71,10 @@ struct HzdConfig {
   double acceleration_limit = 2000.0;  // |q̈_i| <= this [rad/s² or m/s²]
 
   // ---- Cost: w_torque (1/T) ∫ Σ (u_i/u_max)² dt + w_cot ∫ Σ|u_i q̇_i| dt / (m g d)
+  //          + w_posture (1/K) Σ_k Σ_j ((q_j,k − q_j,stand) / 1 rad)²  (arms, hip yaws; costs.hpp)
   double weight_torque = 1.0;
   double weight_cot = 1.0;
+  double weight_posture = 0.0;         // 0: no posture term
   double cot_min_distance = 0.025;     // d = max(|vx| T, this) [m]
   double cot_smoothing = 0.1;          // |p| ≈ sqrt(p² + ε²) − ε, ε [W]
 

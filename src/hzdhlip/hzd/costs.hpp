@@ -1,12 +1,21 @@
 // The cost Φ(X) of the gait problem: torque squared plus cost of transport (paper IV-A),
-// both integrated over the step with the Hermite-Simpson (Simpson) quadrature
+// and optionally a posture term. Torque and CoT are integrated over the step with the
+// Hermite-Simpson (Simpson) quadrature
 //   ∫_0^T f dt ≈ Σ_k w_k f(t_k),  w = h/6 · [1, 4, 2, 4, 2, ..., 4, 1].
 // One block (of one row) per node k, the sum of the two terms at that node:
 //   w_k · ( w_torque / T · Σ_i (u_i / u_max,i)²                       (dimensionless)
 //         + w_cot / (m g d) · Σ_i (sqrt((u_i ω_i)² + ε²) − ε) )        (dimensionless)
 // with ω = Bᵀ q̇ the actuated joint rates, |p| ≈ sqrt(p² + ε²) − ε a smooth absolute
 // mechanical power [W], m the total mass, d = max(|v_x| T, d_min) the distance of the step.
+// The posture term (PostureCost, only with w_posture > 0) is a mean over the K nodes:
+//   w_posture / K · Σ_j ((q_j − q_j,stand) / s)²,   s = 1 rad                (dimensionless)
+// over the joints of postureJoints() (the arms and the hip yaws), q_stand the robot file's
+// standing posture. It takes the shoulder yaws and hip yaws out of the nearly flat valley
+// the torque and CoT terms leave them in (docs/hzd.md, "Measured figures").
 #pragma once
+
+#include <set>
+#include <vector>
 
 #include "hzdhlip/hzd/constraints.hpp"
 
@@ -49,6 +58,50 @@ class NodeCost : public AutoDiffBlock<NodeCost> {
   Eigen::VectorXd inv_umax2_;
   Weights w_;
   double quad_ = 0, torque_scale_ = 0, cot_scale_ = 0;
+};
+
+// The coordinates the posture term holds near standing: every actuated coordinate in
+// neither leg (ADAM: the arms) and each leg's first joint below the torso when a leg has
+// four (ADAM: the hip yaws).
+inline std::vector<int> postureJoints(const Biped& b) {
+  std::set<int> joints;
+  for (const OutputSpec& o : b.output_specs) {
+    if (o.kind == OutputSpec::Kind::Joint) joints.insert(o.index);  // the swing hip yaw, the arms
+  }
+  if (b.stance_chain.size() == 4) joints.insert(b.stance_chain.front());
+  return {joints.begin(), joints.end()};  // in coordinate order
+}
+
+// One row at node k: w_posture / K · Σ_j ((q_j,k − q_j,stand) / s)² over postureJoints().
+class PostureCost : public AutoDiffBlock<PostureCost> {
+ public:
+  static constexpr double kScale = 1.0;  // s [rad]
+  PostureCost(const Biped& b, const VariableLayout& L, int k, double weight)
+      : AutoDiffBlock("posture[" + std::to_string(k) + "]", jointIndices(L, k, postureJoints(b)), 1),
+        weight_(weight / (L.nodes() * kScale * kScale)) {
+    const std::vector<int> joints = postureJoints(b);
+    standing_.resize(static_cast<Eigen::Index>(joints.size()));
+    for (size_t j = 0; j < joints.size(); ++j) standing_[static_cast<Eigen::Index>(j)] = b.standing[joints[j]];
+  }
+  template <class S>
+  void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
+    S sum(0);
+    for (int j = 0; j < standing_.size(); ++j) {
+      const S d = x[j] - S(standing_[j]);
+      sum += d * d;
+    }
+    g.resize(1);
+    g[0] = S(weight_) * sum;
+  }
+
+ private:
+  static std::vector<int> jointIndices(const VariableLayout& L, int k, const std::vector<int>& joints) {
+    std::vector<int> vars;
+    for (int j : joints) vars.push_back(L.q(k) + j);
+    return vars;
+  }
+  double weight_ = 0;          // w_posture / (K s²)
+  Eigen::VectorXd standing_;   // q_j,stand of postureJoints() [rad]
 };
 
 }  // namespace hzdhlip::hzd

@@ -147,6 +147,10 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   w.distance = std::max(std::abs(vx) * config.period, config.cot_min_distance);
   w.smoothing = config.cot_smoothing;
   for (int k = 0; k < L.nodes(); ++k) costs_.push_back(std::make_unique<NodeCost>(biped, L, k, u_max_, w));
+  posture_begin_ = costs_.size();
+  if (config.weight_posture > 0) {
+    for (int k = 0; k < L.nodes(); ++k) costs_.push_back(std::make_unique<PostureCost>(biped, L, k, config.weight_posture));
+  }
 }
 
 Eigen::Vector3d GaitProblem::comReference(double t) const {
@@ -176,11 +180,15 @@ Eigen::VectorXd GaitProblem::constraintValues(const Eigen::VectorXd& x) const {
   return g;
 }
 
-double GaitProblem::cost(const Eigen::VectorXd& x) const {
+double GaitProblem::cost(const Eigen::VectorXd& x) const { return costOf(x, 0, costs_.size()); }
+
+double GaitProblem::postureCost(const Eigen::VectorXd& x) const { return costOf(x, posture_begin_, costs_.size()); }
+
+double GaitProblem::costOf(const Eigen::VectorXd& x, size_t begin, size_t end) const {
   double f = 0;
   Eigen::VectorXd gb;
-  for (const auto& c : costs_) {
-    c->value(c->gather(x), gb);
+  for (size_t b = begin; b < end; ++b) {
+    costs_[b]->value(costs_[b]->gather(x), gb);
     f += gb[0];
   }
   return f;

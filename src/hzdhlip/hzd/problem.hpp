@@ -52,9 +52,10 @@ class GaitProblem {
   const Eigen::VectorXd& rowLower() const { return g_lower_; }
   const Eigen::VectorXd& rowUpper() const { return g_upper_; }
 
-  // All constraint rows at x, and the cost.
+  // All constraint rows at x, the cost, and the posture term's share of it (0 without one).
   Eigen::VectorXd constraintValues(const Eigen::VectorXd& x) const;
   double cost(const Eigen::VectorXd& x) const;
+  double postureCost(const Eigen::VectorXd& x) const;
 
   // The largest absolute violation, unscaled, of the constraints and the variable bounds,
   // with the name of the block (or "bounds[i]") where it occurs.
@@ -65,6 +66,7 @@ class GaitProblem {
   Violation maxViolation(const Eigen::VectorXd& x) const;
 
  private:
+  double costOf(const Eigen::VectorXd& x, size_t begin, size_t end) const;  // Σ costs_[begin, end)
   const Biped& biped_;
   HzdConfig config_;
   VariableLayout layout_;
@@ -72,7 +74,8 @@ class GaitProblem {
   Hlip hlip_;
   Eigen::Vector4d target_;
   Eigen::VectorXd u_max_;
-  std::vector<std::unique_ptr<Block>> constraints_, costs_;
+  std::vector<std::unique_ptr<Block>> constraints_, costs_;  // costs_: NodeCost, then PostureCost
+  size_t posture_begin_ = 0;                                  // the first PostureCost in costs_
   std::vector<int> row_offset_;
   int rows_ = 0;
   Eigen::VectorXd x_lower_, x_upper_, x_typical_, g_lower_, g_upper_;

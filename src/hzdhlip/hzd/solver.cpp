@@ -179,6 +179,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   s.constraint_violation = viol.value;
   s.violation_where = viol.where;
   s.cost = p.cost(s.x);
+  s.posture_cost = p.postureCost(s.x);
   const bool ipopt_ok = ret == Ipopt::Solve_Succeeded || ret == Ipopt::Solved_To_Acceptable_Level;
   if (ipopt_ok && s.constraint_violation <= c.max_violation) {
     s.status = "solved";

@@ -39,6 +39,7 @@ struct GaitSolution {
   double constraint_violation = 0;  // largest absolute violation (constraints and bounds), unscaled
   std::string violation_where;
   double cost = 0;
+  double posture_cost = 0;     // the posture term's share of cost (weight_posture; else 0)
   int variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
   long pattern_misses = 0;     // Jacobian non-zeros outside the derived pattern, over the solve (0)
   Eigen::VectorXd x;           // the final decision vector (also on failure)
