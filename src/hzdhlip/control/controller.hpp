@@ -62,7 +62,7 @@ struct ControllerStatus {
   bool safe_stop = false;                // bad input (NaN state): torques are damping only
   // Added for logging and the simulator's metrics:
   double period = 0;                     // T_S of the blended gait [s]
-  double hlip_period = 0;                // the step's expected duration: period × touchdown_phase, or the chosen one [s]
+  double hlip_period = 0;                // the step's expected duration (period × touchdown_phase) or chosen one [s]
   double touchdown_phase = 1;            // estimated τ of the next touchdown (step-time adaptation)
   Eigen::Vector3d swing_target = Eigen::Vector3d::Zero();  // swing foot reference, rel. stance foot, heading frame
   Eigen::Vector3d swing_foot = Eigen::Vector3d::Zero();    // measured swing foot, same frame
