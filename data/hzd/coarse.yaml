@@ -4,7 +4,10 @@
 # (about 7 minutes on 2 busy cores), then extended to 1.2 m/s (max_step_length) with
 #   hzdhlip library --vx=0.6:0.1:1.2 --init data/gaits/adam_library.yaml --config data/hzd/coarse.yaml \
 #       --out data/gaits/adam_library.yaml
-# (about 6 minutes). Keys: docs/hzd.md.
+# (about 6 minutes), and to -0.5 m/s with
+#   hzdhlip library --vx=-0.5:0.1:-0.4 --init data/gaits/adam_library.yaml --config data/hzd/coarse.yaml \
+#       --out data/gaits/adam_library.yaml
+# (about 1 s). Keys: docs/hzd.md.
 intervals: 4
 bezier_degree: 4
 lbfgs_memory: 6

@@ -113,6 +113,16 @@ TEST(SimCommandTracking, VelocityTrackingFollowsTheForwardVelocity) {
   EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.1 * 3.05);
 }
 
+// Backward at 0.4 m/s (backward_0p4.yaml; the library reaches -0.5 m/s): the one-step-average
+// RMS error below the 0.05 m/s (measured 0.0094), and the COM behind where it started
+// (-0.2 m/s for 6 s, then -0.4 m/s for 12 s: 6 m back) within 10 % of the integral.
+TEST(SimCommandTracking, BackwardAt0p4FollowsTheVelocity) {
+  const LoggedRun run = runLogged("backward_0p4");
+  ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
+  EXPECT_LT(run.result.vx_rmse, 0.05);
+  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.1 * 6.0);
+}
+
 // The bundled sagittal push (60 N forward for 0.1 s while walking in place): it throws the
 // robot off its orbit (beyond the recovery thresholds) and is recovered within the paper's
 // 4 steps (measured 4); afterwards the robot walks in place again, within a step length
