@@ -50,8 +50,12 @@ struct ControllerStatus {
   // H-LIP, per horizontal direction (0 = x sagittal, 1 = y frontal), heading frame:
   Eigen::Vector2d com_rel = Eigen::Vector2d::Zero();      // COM position relative to the stance foot
   Eigen::Vector2d com_vel = Eigen::Vector2d::Zero();      // COM velocity
+  // The angular momentum L about the stance foot as a velocity (ALIP): (L_y, −L_x) / (m h),
+  // h the COM's height above the stance foot.
+  Eigen::Vector2d com_vel_alip = Eigen::Vector2d::Zero();
+  double hlip_z0 = 0;                                     // the blended gait's H-LIP z0 [m]
   Eigen::Vector2d pre_impact_p = Eigen::Vector2d::Zero(); // predicted pre-impact state z_R (p)
-  Eigen::Vector2d pre_impact_v = Eigen::Vector2d::Zero(); //                              (v)
+  Eigen::Vector2d pre_impact_v = Eigen::Vector2d::Zero(); //   (v: sagittal COM velocity, lateral com_vel_alip)
   Eigen::Vector2d nominal_p = Eigen::Vector2d::Zero();    // H-LIP orbit z_H (p)
   Eigen::Vector2d nominal_v = Eigen::Vector2d::Zero();    //                 (v)
   Eigen::Vector2d step_nominal = Eigen::Vector2d::Zero(); // l_H

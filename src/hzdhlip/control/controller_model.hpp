@@ -119,6 +119,7 @@ struct ControllerData {
     Eigen::RowVector2d K = Eigen::RowVector2d::Zero();  // blended H-LIP gain
     Eigen::Vector3d p_st = Eigen::Vector3d::Zero(), p_sw = Eigen::Vector3d::Zero();  // feet (world)
     Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_v = Eigen::Vector3d::Zero();  // COM (world)
+    Eigen::Vector3d L_st = Eigen::Vector3d::Zero();  // angular momentum about the stance foot (world)
     double tau = 0, tc = 0;      // phase, and the phase clamped to [0, 1]
     double Tp = 0;               // time per unit of phase: T, or 1 / phase_rate once retimed [s]
     int side = 0;                // stance side (Side as int)

@@ -1,6 +1,6 @@
 // Controller stage: the measured kinematics of this tick, forward kinematics and velocity
 // of the dynamics model at (q, q̇): the stance and swing foot positions p_st, p_sw, the COM
-// p_c and its velocity ṗ_c (world).
+// p_c and its velocity ṗ_c, and the angular momentum L about the stance foot (world).
 #include "hzdhlip/control/controller_stages.hpp"
 
 namespace hzdhlip::control {
@@ -13,6 +13,7 @@ void stageMeasure(const ControllerModel& m, ControllerData& d, const RobotState&
   d.tick.p_sw = dyn::framePosition(d.kin, *m.foot[1 - sti]);
   d.tick.com = dyn::comPosition(m.model, d.kin);
   d.tick.com_v = dyn::comVelocity(m.model, d.kin);
+  d.tick.L_st = dyn::angularMomentum(m.model, d.kin, Eigen::Vector3d(d.tick.p_st));
 }
 
 }  // namespace hzdhlip::control

@@ -1,7 +1,10 @@
 // Controller stage: stepping, the H-LIP step-length regulators (paper Sec. III-B).
 // Per horizontal direction d (x: P1 orbit at the gait's v_x; y: P2 orbit at the commanded
 // v_y and width W), with z_R⁻ the robot's state predicted to the end of the step by the
-// H-LIP's closed form over the remaining time T_end − (t − t_step_start):
+// H-LIP's closed form over the remaining time T_end − (t − t_step_start), from the COM
+// position p and a velocity state: sagittal the COM velocity, lateral the ALIP's L / (m h)
+// (the angular momentum about the stance foot, stage_hlip_state.cpp; it recovered more lateral
+// pushes, and the sagittal one fewer sagittal pushes: docs/results.md, "Step-to-step prediction"):
 //   ℓ_R = ℓ_H + K (z_R⁻ − z_H⁻) + b_d                         (eq:hlip_step_controller)
 // K the blended deadbeat gain with its entries scaled by stepping.gain_scale_x/_y (re-computed for the
 // adapted step time T_S · τ_td, as are the orbit z_H, ℓ_H), b_d the integral offsets
@@ -25,7 +28,9 @@ void stepLaw(const ControllerModel& m, ControllerData& d, const Hlip& hl, double
   ControllerStatus& st = d.st;
   const ControllerData::Tick& k = d.tick;
   for (int dir = 0; dir < 2; ++dir) {
-    const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[dir], st.com_vel[dir], t_rem);
+    // The velocity state: the COM's (sagittal), the ALIP's L / (m h) (lateral).
+    const double v = dir == 0 ? st.com_vel.x() : st.com_vel_alip.y();
+    const Eigen::Vector2d z = hl.predictPreImpact(st.com_rel[dir], v, t_rem);
     st.pre_impact_p[dir] = z[0];
     st.pre_impact_v[dir] = z[1];
     st.step_raw[dir] = Hlip::stepLength(st.step_nominal[dir], z, {st.nominal_p[dir], st.nominal_v[dir]},
