@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -75,52 +76,60 @@ double largestGapToTheIntegratedCommand(const LogTable& log, Tracked what, doubl
   return gap;
 }
 
+// The same, printed (the measured values in the comments below come from these lines).
+double gapPrinted(const LogTable& log, Tracked what, double t0) {
+  const double gap = largestGapToTheIntegratedCommand(log, what, t0);
+  std::printf("largest gap (%s) from t = %.1f s: %.3f\n", what == Tracked::Yaw ? "yaw" : what == Tracked::X ? "x" : "y", t0,
+              gap);
+  return gap;
+}
+
 // Turning in place at ±0.5 rad/s (a 2.5 rad turn and back). The yaw-rate RMS error must stay
-// below 30 % of the commanded rate (measured 0.105 rad/s), and the torso's yaw within 15 %
-// of the commanded turn (0.375 rad) of its integral (measured 0.29 rad: the lag of about
+// below 30 % of the commanded rate (measured 0.113 rad/s), and the torso's yaw within 15 %
+// of the commanded turn (0.375 rad) of its integral (measured 0.31 rad: the lag of about
 // half a second behind each change of the command).
 TEST(SimCommandTracking, TurningFollowsTheYawRate) {
   const LoggedRun run = runLogged("turning");
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
   EXPECT_LT(run.result.yaw_rate_rmse, 0.3 * 0.5);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::Yaw, 2.0), 0.15 * 2.5);
+  EXPECT_LT(gapPrinted(run.log, Tracked::Yaw, 2.0), 0.15 * 2.5);
   // In place: the COM stays within a step length (0.15 m) of where it started, in x and y
-  // (measured 0.05 m, 0.035 m).
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.15);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::Y, 2.0), 0.15);
+  // (measured 0.028 m, 0.022 m).
+  EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.15);
+  EXPECT_LT(gapPrinted(run.log, Tracked::Y, 2.0), 0.15);
 }
 
 // Sideways at ±0.2 m/s (1 m to the left and back). The lateral RMS error must stay below
-// 40 % of the command (measured 0.068 m/s: the step-averaged P2 sway is part of it), and
+// 40 % of the command (measured 0.063 m/s: the step-averaged P2 sway is part of it), and
 // the COM's y within 20 % of the commanded 1 m plus the 0.06 m lateral sway of walking in
-// place (0.26 m) of its integral (measured 0.21 m: the sway and a lag behind each change
+// place (0.26 m) of its integral (measured 0.14 m: the sway and a lag behind each change
 // of the command); forward it stays within a step length.
 TEST(SimCommandTracking, SidewaysFollowsTheLateralVelocity) {
   const LoggedRun run = runLogged("sideways");
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
   EXPECT_LT(run.result.vy_rmse, 0.4 * 0.2);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::Y, 2.0), 0.2 * 1.0 + 0.06);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.15);
+  EXPECT_LT(gapPrinted(run.log, Tracked::Y, 2.0), 0.2 * 1.0 + 0.06);
+  EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.15);
 }
 
 // Forward 0.5 m/s, then backward 0.3 m/s, then stop (3.05 m ahead and 1.75 m back). The
 // forward RMS error must stay below the 0.05 m/s at 0.5 m/s (measured 0.044), and
-// the COM's x within 10 % of the 3.05 m of its integral (measured 0.15 m).
+// the COM's x within 10 % of the 3.05 m of its integral (measured 0.16 m).
 TEST(SimCommandTracking, VelocityTrackingFollowsTheForwardVelocity) {
   const LoggedRun run = runLogged("velocity_tracking");
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
   EXPECT_LT(run.result.vx_rmse, 0.05);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.1 * 3.05);
+  EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.1 * 3.05);
 }
 
 // Backward at 0.4 m/s (backward_0p4.yaml; the library reaches -0.5 m/s): the one-step-average
 // RMS error below the 0.05 m/s (measured 0.0094), and the COM behind where it started
-// (-0.2 m/s for 6 s, then -0.4 m/s for 12 s: 6 m back) within 10 % of the integral.
+// (-0.2 m/s for 6 s, then -0.4 m/s for 12 s: 6 m back) within 10 % of the integral (measured 0.17 m).
 TEST(SimCommandTracking, BackwardAt0p4FollowsTheVelocity) {
   const LoggedRun run = runLogged("backward_0p4");
   ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
   EXPECT_LT(run.result.vx_rmse, 0.05);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.1 * 6.0);
+  EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.1 * 6.0);
 }
 
 // The bundled sagittal push (60 N forward for 0.1 s while walking in place): it throws the
@@ -135,7 +144,7 @@ TEST(SimCommandTracking, SagittalPushRecoveredWithinFourSteps) {
   testing::expectPushReachedTheRobot(run.result.pushes[0], run.scenario);
   EXPECT_TRUE(run.result.pushes[0].recovered);
   EXPECT_LE(run.result.pushes[0].recovery_steps, 4);
-  EXPECT_LT(largestGapToTheIntegratedCommand(run.log, Tracked::X, 2.0), 0.15 + 0.2);
+  EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.15 + 0.2);
 }
 
 }  // namespace

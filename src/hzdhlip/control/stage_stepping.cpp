@@ -16,6 +16,7 @@
 //             after τ = 1)
 //   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max].
 #include <algorithm>
+#include <limits>
 
 #include "hzdhlip/control/controller_stages.hpp"
 #include "hzdhlip/hlip/hlip.hpp"
@@ -49,8 +50,9 @@ double excess(const ControllerConfig& cfg, const Eigen::Vector2d& l, double mir)
 // Step timing: the step's end Th (from its start) within [timing_min, timing_max] × Th_nom and
 // at least timing_min_remaining ahead. The nominal Th_nom while ℓ_R,y is within its bounds,
 // else the candidate (16 between the limits) whose ℓ_R,y exceeds them least (ties within
-// 0.1 mm: nearest Th_nom).
-double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& hl, double elapsed, double Th_nom) {
+// 0.1 mm: nearest Th_nom). `evaluated`: the Th whose step law is left in d.st (NaN if none).
+double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& hl, double elapsed, double Th_nom,
+                      double& evaluated) {
   const ControllerConfig& cfg = m.cfg;
   const ControllerData::Tick& k = d.tick;
   const double lo = std::max(cfg.step_timing_min * Th_nom, elapsed + cfg.step_timing_min_remaining);
@@ -59,6 +61,7 @@ double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& h
   const double end = d.retimed ? d.step_end : Th_nom;
   if (hi <= lo || end - elapsed < cfg.step_timing_min_remaining || k.tau >= d.st.touchdown_phase) return end;
   stepLaw(m, d, hl, Th_nom - elapsed);
+  evaluated = Th_nom;
   double best = Th_nom, best_ex = excess(cfg, d.st.step_raw, k.mir);
   if (best_ex == 0) return Th_nom;
   constexpr int kCandidates = 16;
@@ -66,6 +69,7 @@ double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& h
   for (int i = 0; i < kCandidates; ++i) {
     const double Th = lo + (hi - lo) * i / (kCandidates - 1);
     stepLaw(m, d, hl, Th - elapsed);
+    evaluated = Th;
     const double ex = excess(cfg, d.st.step_raw, k.mir);
     if (ex < best_ex - kTie || (ex <= best_ex + kTie && std::abs(Th - Th_nom) < std::abs(best - Th_nom))) {
       best = Th;
@@ -75,7 +79,9 @@ double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& h
   return best;
 }
 
-// The phase rate that brings τ to the expected touchdown phase at the chosen end Th.
+// The phase rate that brings τ to the expected touchdown phase at the chosen end Th. Called
+// every tick once the step is re-timed: while Th stays, re-anchoring at this tick's τ gives the
+// same rate (τ advanced at it), and a moved Th takes effect from this tick.
 void retime(ControllerData& d, double t, double elapsed, double Th) {
   ControllerData::Tick& k = d.tick;
   const double left = Th - elapsed;
@@ -105,10 +111,11 @@ void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) 
   st.nominal_v = {p1.v, py.v};
   st.step_nominal = {p1.u, py.u};
   const double elapsed = s.t - st.t_step_start;
-  const double Th = chooseStepTime(m, d, hl, elapsed, Th_nom);
+  double evaluated = std::numeric_limits<double>::quiet_NaN();
+  const double Th = chooseStepTime(m, d, hl, elapsed, Th_nom, evaluated);
   if (Th != Th_nom || d.retimed) retime(d, s.t, elapsed, Th);
   st.hlip_period = Th;
-  stepLaw(m, d, hl, Th - elapsed);
+  if (Th != evaluated) stepLaw(m, d, hl, Th - elapsed);  // the step law of the chosen end
 }
 
 }  // namespace
