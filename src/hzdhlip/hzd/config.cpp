@@ -107,6 +107,7 @@ const Schema<C>& hzdSchema() {
     c.number("max_violation", &C::max_violation, kPositive, "", "our acceptance threshold on the recomputed violation");
     c.text("hessian", &C::hessian, {"exact", "limited-memory"}, "IPOPT hessian_approximation");
     c.text("mu_strategy", &C::mu_strategy, {"monotone", "adaptive"}, "IPOPT mu_strategy of cold starts");
+    c.number("mu_init", &C::mu_init, kPositive, "", "IPOPT mu_init of cold starts");
     c.integer("lbfgs_memory", &C::lbfgs_memory, Range::atLeast(1), "", "limited_memory_max_history");
     c.number("warm_mu_init", &C::warm_mu_init, kPositive, "", "IPOPT mu_init of warm starts");
     c.text("warm_mu_strategy", &C::warm_mu_strategy, {"adaptive", "monotone"}, "IPOPT mu_strategy of warm starts");

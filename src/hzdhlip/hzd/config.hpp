@@ -88,6 +88,10 @@ struct HzdConfig {
   double max_violation = 1e-6;          // a solve counts as solved only below this violation
   // IPOPT mu_strategy of cold starts: "monotone" (Fiacco-McCormick) or "adaptive".
   std::string mu_strategy = "monotone";
+  // IPOPT mu_init of cold starts (IPOPT's own default). 1e-3 halves the iterations of single
+  // cold gaits but sends the library's chain from its 0 m/s start to worse minima backward:
+  // docs/hzd.md, "The first barrier parameter of cold starts".
+  double mu_init = 0.1;
   double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour or --init)
   // IPOPT mu_strategy for warm starts: "adaptive" (as cold starts) or "monotone". With
   // "monotone" and a small warm_mu_init (1e-6) a start at or near a solution stays there.

@@ -127,6 +127,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   opt.SetNumericValue("acceptable_constr_viol_tol", c.constraint_tolerance);
   opt.SetIntegerValue("max_iter", c.max_iterations);
   opt.SetStringValue("mu_strategy", c.mu_strategy);
+  opt.SetNumericValue("mu_init", c.mu_init);
   if (c.linear_solver == "mumps") {
     opt.SetIntegerValue("mumps_pivot_order", c.mumps_pivot_order);
     // MUMPS's work space: 20 % above its own estimate instead of IPOPT's 1000 %, which
