@@ -3,8 +3,9 @@
 // v_y and width W), with z_R⁻ the robot's state predicted to the end of the step by the
 // H-LIP's closed form over the remaining time T_end − (t − t_step_start), from the COM
 // position p and a velocity state: sagittal the COM velocity, lateral the ALIP's L / (m h)
-// (the angular momentum about the stance foot, stage_hlip_state.cpp; it recovered more lateral
-// pushes, and the sagittal one fewer sagittal pushes: docs/results.md, "Step-to-step prediction"):
+// (from the angular momentum about the stance foot, stage_hlip_state.cpp). Laterally the ALIP
+// predicts better and recovered more pushes; sagittally the COM velocity predicts better, and
+// an ALIP law there let more sagittal pushes fall (docs/results.md, "Step-to-step prediction"):
 //   ℓ_R = ℓ_H + K (z_R⁻ − z_H⁻) + b_d                         (eq:hlip_step_controller)
 // K the blended deadbeat gain with its entries scaled by stepping.gain_scale_x/_y (re-computed for the
 // adapted step time T_S · τ_td, as are the orbit z_H, ℓ_H), b_d the integral offsets
