@@ -306,6 +306,28 @@ TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
   EXPECT_LE((g.torque - init.torque).cwiseAbs().maxCoeff(), 0.5);  // [N m], of up to 33.5
 }
 
+// The config's mu_init is IPOPT's first barrier parameter of a cold start: three cold solves
+// of the coarse problem stopped after 3 iterations, two with the default 0.1 and one with
+// 1e-3. The two with 0.1 end at nearly the same point (measured 1.2e-5 apart, 1.1e-4 after a
+// full solve: a second solve in the same process is not bitwise the first), the one with 1e-3
+// far from it (measured 94); a key that did not reach IPOPT would give three nearly equal points.
+TEST(HzdSolve, MuInitSetsTheFirstBarrierParameterOfColdStarts) {
+  const Biped biped = loadBiped(defaultRobotConfigPath());
+  auto threeIterations = [&](double mu_init) {
+    HzdConfig c = coarseConfig();
+    c.max_iterations = 3;
+    c.mu_init = mu_init;
+    const GaitProblem p(biped, c, kVx);
+    return solveGait(p).x;
+  };
+  const Eigen::VectorXd a = threeIterations(0.1), b = threeIterations(0.1), c = threeIterations(1e-3);
+  ASSERT_EQ(a.size(), c.size());
+  std::fprintf(stderr, "[mu_init] 0.1 twice: %.3e apart; 0.1 and 1e-3: %.3e apart\n", (a - b).cwiseAbs().maxCoeff(),
+               (a - c).cwiseAbs().maxCoeff());
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-2);
+  EXPECT_GT((a - c).cwiseAbs().maxCoeff(), 1.0);
+}
+
 // ---- Command line: failures write nothing.
 
 int runCli(const std::string& args, std::string* out = nullptr) {
