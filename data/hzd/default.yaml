@@ -8,6 +8,7 @@ z0: 0.60                 # nominal COM height [m]
 vy: 0.0
 swing_clearance: 0.04    # [m] at mid-step
 touchdown_velocity: 0.05 # [m/s] downward at least
+touchdown_angle: 0.2      # [rad] the swing foot lands at least this steep (docs/hzd.md)
 min_foot_separation: 0.10
 max_step_length: 0.30
 com_height_tolerance: 0.01

@@ -1,7 +1,5 @@
 # Fast walking: ramp to 0.3 m/s, then to 0.8 m/s over 6 s, held for 12 s (velocity RMSE over
-# the last 10 s). With the bundled controller on the bundled HZD library 0.85 m/s also holds
-# for 12 s (vx_rmse 0.023); at 0.9 m/s a shin touches the ground after about 6 s at speed
-# (docs/controller.md).
+# the last 10 s). 1.0 m/s: forward_1p0.yaml.
 duration: 20.0
 command:
   - [0.0, 0.0, 0.0, 0.0]

@@ -487,11 +487,12 @@ namespace {
 // on the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at
 // the nodes, the impact map + relabelling taking the pre-impact state onto node 0, and (c)
 // RK4 (400 steps) from node 0 with the gait's torques reaching the pre-impact state. Worst
-// over the gaits, measured: |Δq| 3.4e-2, |Δq̇| 0.81 for the coarse library (the fast gaits;
-// tolerance 0.05, 1.0); 2.4e-3, 5.1e-2 at the default resolution (4.7e-4, 7.3e-3 up to
+// over the gaits, measured: |Δq| 2.4e-2, |Δq̇| 0.56 for the coarse library (the fast gaits;
+// tolerance 0.05, 1.0); 3.4e-3, 4.9e-2 at the default resolution (4.7e-4, 7.3e-3 up to
 // 0.8 m/s; tolerance 1e-2, 0.1); 4.4e-3, 0.115 for the terrain library (the 0 m/s gait;
 // tolerance 1e-2, 0.2); 1.5e-4, 1.6e-3 for Bolt's (tolerance 5e-3, 0.05). No shin capsule below
-// the ground at a node, in the libraries of a robot with shins.
+// the ground at a node, in the libraries of a robot with shins. The swing foot lands at least
+// the default touchdown_angle (0.2 rad) steep.
 struct BundledLibrary {
   const char* file;
   int nodes, degree;
@@ -542,6 +543,14 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
       }
     }
     EXPECT_GE(shin_low, 0.0) << "a shin capsule below the ground at a node";
+    // The swing foot lands from above at least the default touchdown_angle steep (the row of
+    // TouchdownConstraint), recomputed from the pre-impact state.
+    dyn::forwardKinematics(b.model, d, g.q_minus);
+    dyn::forwardVelocity(b.model, d, g.qd_minus);
+    const Eigen::Vector3d v = dyn::frameVelocity(d, b.swing_foot);
+    const double slope = std::tan(HzdConfig{}.touchdown_angle);
+    EXPECT_LE(v.z() + slope * (std::hypot(v.x(), v.y(), 0.01) - 0.01), 1e-6)
+        << "the swing foot lands at " << std::atan2(-v.z(), std::hypot(v.x(), v.y())) << " rad";
     Eigen::VectorXd q0, qd0;
     double pz = 0;
     impactAndRelabel(b, g.q_minus, g.qd_minus, q0, qd0, pz);

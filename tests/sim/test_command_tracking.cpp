@@ -132,6 +132,17 @@ TEST(SimCommandTracking, BackwardAt0p4FollowsTheVelocity) {
   EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.1 * 6.0);
 }
 
+// Forward at 1.0 m/s (forward_1p0.yaml): the one-step-average RMS error below the issue's
+// 0.05 m/s (measured 0.036), and the COM as far ahead as the integrated command (0.15 m/s
+// mean for 2 s, 0.65 for 6 s, 1.0 for 12 s: 16.2 m) within 10 % of it (measured 0.62 m). On
+// the library whose gaits from 0.9 m/s on landed at about 0.02 rad, a shin met the floor at 8.9 s.
+TEST(SimCommandTracking, ForwardAt1p0FollowsTheVelocity) {
+  const LoggedRun run = runLogged("forward_1p0");
+  ASSERT_FALSE(run.result.fell) << run.result.fall_reason;
+  EXPECT_LT(run.result.vx_rmse, 0.05);
+  EXPECT_LT(gapPrinted(run.log, Tracked::X, 2.0), 0.1 * 16.2);
+}
+
 // The bundled sagittal push (60 N forward for 0.1 s while walking in place): it throws the
 // robot off its orbit (beyond the recovery thresholds) and is recovered within the paper's
 // 4 steps (measured 4); afterwards the robot walks in place again, within a step length

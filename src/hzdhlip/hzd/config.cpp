@@ -74,6 +74,7 @@ const Schema<C>& hzdSchema() {
     c.number("clearance_from", &C::clearance_from, kPhase, "", "... and at every node of phase τ in [clearance_from, clearance_to]");
     c.number("clearance_to", &C::clearance_to, kPhase, "", "(the mid-step node always)");
     c.number("touchdown_velocity", &C::touchdown_velocity, kNonNegative, "m/s", "swing-foot downward speed at touchdown at least this");
+    c.number("touchdown_angle", &C::touchdown_angle, Range::between(0, 1.4), "rad", "the swing foot lands from above at least this steep: at touchdown −ż ≥ tan(angle) times its horizontal speed (a height error Δz moves the landing point by Δz / tan(angle))");
     c.number("min_foot_separation", &C::min_foot_separation, kNonNegative, "m", "lateral foot distance at least this at every node");
     c.number("max_step_length", &C::max_step_length, kPositive, "m", "requests with a step v_x T longer than this are rejected (exit 2)");
     c.custom("touchdown_approach", "mapping", "keys below", "", "present: the swing foot lands from above (table below)",

@@ -40,6 +40,7 @@ struct HzdConfig {
   // ---- Essential constraints
   double swing_clearance = 0.04;      // swing-foot height at mid-step, lower bound [m]
   double touchdown_velocity = 0.05;   // swing-foot vertical speed at touchdown <= -this [m/s]
+  double touchdown_angle = 0.2;       // the swing foot lands at least this steep: −ż >= tan(this) |(ẋ, ẏ)| [rad]
   double min_foot_separation = 0.10;  // |y_swing − y_stance| >= this at every node [m]
   double max_step_length = 0.30;      // requests with |vx| T above this are rejected [m]
   // Phases τ = t/T over which z_sw >= swing_clearance (the mid-step node always) [-].

@@ -382,24 +382,38 @@ class ShinConstraint : public AutoDiffBlock<ShinConstraint> {
 // stance foot, step length v_x T and lateral step u_L = v_y T − W (hlip.md, P2, left stance):
 //   x_sw − x_st − v_x T = 0,  y_sw − y_st − (v_y T − W) = 0,  z_sw = 0    [m]
 //   ż_sw <= −touchdown_velocity                                            [m/s]
+//   ż_sw + tan(touchdown_angle) (sqrt(ẋ_sw² + ẏ_sw² + ε²) − ε) <= 0             [m/s]
+// The last row makes the foot land from above, at least touchdown_angle steep: a foot that
+// meets the ground Δz early or late lands Δz / tan(angle) further back or on, Δz / |ż_sw|
+// sooner or later (ε = 0.01 m/s smooths |·| at v = 0, where the row is ż_sw <= 0).
 // Variables: q⁻, q̇⁻.
 class TouchdownConstraint : public AutoDiffBlock<TouchdownConstraint> {
  public:
-  TouchdownConstraint(const Biped& b, const VariableLayout& L, double step_x, double step_y, double vz_max)
-      : AutoDiffBlock("touchdown", indexRange(L.q(L.last()), 2 * L.n), 4), b_(b), sx_(step_x), sy_(step_y) {
-    lower[3] = -std::numeric_limits<double>::infinity();
+  TouchdownConstraint(const Biped& b, const VariableLayout& L, double step_x, double step_y, double vz_max,
+                      double angle)
+      : AutoDiffBlock("touchdown", indexRange(L.q(L.last()), 2 * L.n), 5),
+        b_(b),
+        sx_(step_x),
+        sy_(step_y),
+        tan_angle_(std::tan(angle)) {
+    lower.tail<2>().setConstant(-std::numeric_limits<double>::infinity());
     upper[3] = -vz_max;
+    upper[4] = 0.0;
   }
   template <class S>
   void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
+    using std::sqrt;
     const FeetAt<S> f(b_, x);
-    g.resize(4);
-    g << f.swing[0] - f.stance[0] - S(sx_), f.swing[1] - f.stance[1] - S(sy_), f.swing[2], f.swing_vel[2];
+    const S v = f.swing_vel[0] * f.swing_vel[0] + f.swing_vel[1] * f.swing_vel[1] + S(kEps * kEps);
+    g.resize(5);
+    g << f.swing[0] - f.stance[0] - S(sx_), f.swing[1] - f.stance[1] - S(sy_), f.swing[2], f.swing_vel[2],
+        f.swing_vel[2] + S(tan_angle_) * (sqrt(v) - S(kEps));
   }
 
  private:
+  static constexpr double kEps = 0.01;  // [m/s]
   const Biped& b_;
-  double sx_, sy_;
+  double sx_, sy_, tan_angle_;
 };
 
 // Swing-foot progress (essential constraint on the Bézier coefficients of swing_x): the

@@ -119,7 +119,8 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   add(std::make_unique<ImpactConstraint>(biped, L));
   add(std::make_unique<FrictionConstraint>("impulse_friction", L.impulse(), config.friction));
   add(std::make_unique<RelabelConstraint>(biped, L));
-  add(std::make_unique<TouchdownConstraint>(biped, L, end.x(), end.y(), config.touchdown_velocity));
+  add(std::make_unique<TouchdownConstraint>(biped, L, end.x(), end.y(), config.touchdown_velocity,
+                                                 config.touchdown_angle));
   add(std::make_unique<HlipPreImpactConstraint>(biped, L, target_));
   {
     const auto& names = biped.output_names;
