@@ -15,4 +15,5 @@ axes:
       - {heading: {follow: {rate: 0}, course_hold: 0}}                      # heading follow and course hold
       - {touchdown: {height_transition: {com_phase: 0, swing_phase: 0}}}    # the height transition
       - {swing: {clearance: 0}}                                             # the swing clearance
+      - {stepping: {reach: 0}}                                              # the sagittal reach
   - {name: seed, key: seed, values: [7000, 7001, 7002, 7003, 7004, 7005, 7006, 7007, 7008, 7009, 7010, 7011, 7012, 7013, 7014, 7015, 7016, 7017, 7018, 7019]}

@@ -12,7 +12,10 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "hzdhlip/sim/log_reader.hpp"
 #include "hzdhlip/sim/scenario.hpp"
@@ -160,6 +163,39 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
     }
   }
   EXPECT_GE(within4, 6) << "of 8 pushes recovered within the paper's 4 steps";
+}
+
+// The sagittal reach (stepping.reach): the four sagittal 6 N s pushes of the held-out sweep
+// (data/sweeps/push_sagittal.yaml) that fell without it, each after a step longer than the
+// swing leg could reach (the IK's residual jumps, the torso pitches back at 5 rad/s, the
+// stance foot lifts). With the defaults none falls and each is recovered (measured 5, 4, 8
+// and 6 steps); with `stepping: {reach: 0}` at least three of them fall (measured four).
+TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
+  const std::pair<double, double> pushes[4] = {{60, 5.167}, {60, 5.229}, {-60, 5.021}, {-60, 5.042}};
+  int falls_without = 0;
+  for (const auto& [fx, t] : pushes) {
+    for (const bool reach : {true, false}) {
+      Scenario sc = loadScenario(dataDir() / "scenarios" / "push_sagittal.yaml");
+      ASSERT_EQ(sc.pushes.size(), 1u);
+      sc.pushes[0].t = t;
+      sc.pushes[0].force = Eigen::Vector3d(fx, 0, 0);
+      if (!reach) sc.controller_overrides = YAML::Load("stepping: {reach: 0}");
+      const SimResult r = simulate(setup(), sc);
+      const std::string what = "push fx = " + std::to_string(fx) + " N at t = " + std::to_string(t) + " s";
+      std::printf("  %s, reach %s: %s, %d steps\n", what.c_str(), reach ? "on" : "off", r.fell ? "fell" : "stood",
+                  r.pushes.empty() ? -1 : r.pushes[0].recovery_steps);
+      if (!reach) {
+        falls_without += r.fell;
+        continue;
+      }
+      EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
+      ASSERT_EQ(r.pushes.size(), 1u);
+      testing::expectPushReachedTheRobot(r.pushes[0], sc, what);
+      EXPECT_TRUE(r.pushes[0].recovered) << what;
+      EXPECT_LE(r.pushes[0].recovery_steps, 10) << what;
+    }
+  }
+  EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ struct ControllerConfig {
   double step_width = -1;             // W [m]; < 0: the gait's step_width
   double step_filter_time = 0.01;     // time constant of the step-length low-pass [s]; 0 = off
   double step_x_max = 0.25;           // |ℓ_x| bound [m]
+  double step_reach = 0.98;           // ℓ_x within this fraction of the swing leg's length of its hip at touchdown; 0: off
   double step_y_min = 0.03;           // lateral foot distance bounds: the swing foot lands at
   double step_y_max = 0.45;           //   least / at most this far to its own side [m]
   // Integral action on the sagittal step law: at every touchdown the step offset grows by

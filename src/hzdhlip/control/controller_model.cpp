@@ -163,6 +163,26 @@ void buildSwingLegs(ControllerModel& M) {
   }
 }
 
+// Each leg's top link, the first on the chain from the foot that hangs from the floating
+// base, and the leg's length from that link's origin to the foot at the reference
+// configuration (every coordinate at its q_ref).
+void buildLegs(ControllerModel& M) {
+  Eigen::VectorXd q(M.n);
+  for (const auto& l : M.model.links) q[l.q_index] = l.q_ref;
+  dyn::Data<double> d(M.model);
+  dyn::forwardKinematics(M.model, d, q);
+  for (int side = 0; side < 2; ++side) {
+    int top = M.foot[side]->link;
+    for (int i = top; i >= 0; i = M.model.links[i].parent) {
+      const int c = M.model.links[i].q_index;
+      if (c >= M.base && c < M.base + 6) break;
+      top = i;
+    }
+    M.leg_top[side] = top;
+    M.leg_length[side] = (dyn::framePosition(d, *M.foot[side]) - d.p[top]).norm();
+  }
+}
+
 }  // namespace
 
 ControllerModel::ControllerModel(const dyn::Model& m, const RobotConfig& r, const GaitLibrary& l,
@@ -182,6 +202,7 @@ ControllerModel::ControllerModel(const dyn::Model& m, const RobotConfig& r, cons
   for (Side s : {Side::Left, Side::Right}) foot[static_cast<int>(s)] = &model.site(robot.foot(s).site);
   buildActuators(*this);
   buildSwingLegs(*this);
+  buildLegs(*this);
 }
 
 ControllerData::ControllerData(const ControllerModel& m) : kin(m.model) {

@@ -66,6 +66,10 @@ struct ControllerModel {
   std::vector<JointTask> tasks[2];
   int hip_yaw[2] = {-1, -1};
   const dyn::Frame* foot[2];
+  // Each leg's top link (its first below the floating base) and its length: the distance from
+  // that link's origin to the foot at the model's reference configuration (straight legs on ADAM).
+  int leg_top[2] = {-1, -1};
+  double leg_length[2] = {0, 0};
 
   // Actuators: coordinate, gear, gains [stance side], torque bound.
   std::vector<int> act_coord;
@@ -120,6 +124,7 @@ struct ControllerData {
     Eigen::Vector3d p_st = Eigen::Vector3d::Zero(), p_sw = Eigen::Vector3d::Zero();  // feet (world)
     Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_v = Eigen::Vector3d::Zero();  // COM (world)
     Eigen::Vector3d L_st = Eigen::Vector3d::Zero();  // angular momentum about the stance foot (world)
+    Eigen::Vector3d hip_sw = Eigen::Vector3d::Zero();  // the swing leg's top link origin (world)
     double tau = 0, tc = 0;      // phase, and the phase clamped to [0, 1]
     double Tp = 0;               // time per unit of phase: T, or 1 / phase_rate once retimed [s]
     int side = 0;                // stance side (Side as int)

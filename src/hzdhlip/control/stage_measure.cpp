@@ -1,6 +1,7 @@
 // Controller stage: the measured kinematics of this tick, forward kinematics and velocity
 // of the dynamics model at (q, q̇): the stance and swing foot positions p_st, p_sw, the COM
-// p_c and its velocity ṗ_c, and the angular momentum L about the stance foot (world).
+// p_c and its velocity ṗ_c, the angular momentum L about the stance foot and the swing leg's
+// top link origin (the hip; world).
 #include "hzdhlip/control/controller_stages.hpp"
 
 namespace hzdhlip::control {
@@ -14,6 +15,7 @@ void stageMeasure(const ControllerModel& m, ControllerData& d, const RobotState&
   d.tick.com = dyn::comPosition(m.model, d.kin);
   d.tick.com_v = dyn::comVelocity(m.model, d.kin);
   d.tick.L_st = dyn::angularMomentum(m.model, d.kin, Eigen::Vector3d(d.tick.p_st));
+  d.tick.hip_sw = d.kin.p[m.leg_top[1 - sti]];
 }
 
 }  // namespace hzdhlip::control

@@ -15,8 +15,10 @@
 // re-timed to reach τ_td at T_end (stage_touchdown.cpp). Then
 //   low-pass  ℓ ← ℓ + dt / (filter_time + dt) · (ℓ_R − ℓ)   (restarted each step, held
 //             after τ = 1)
-//   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max].
+//   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max],
+//             and ℓ_x within the swing leg's reach of its hip at touchdown (boundByReach).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "hzdhlip/control/controller_stages.hpp"
@@ -119,6 +121,21 @@ void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) 
   if (Th != evaluated) stepLaw(m, d, hl, Th - elapsed);  // the step law of the chosen end
 }
 
+// The sagittal reach: ℓ_x within sqrt((reach · L)² − h²) of the swing hip's x at touchdown,
+// L the swing leg's length, h its hip's height above the stance foot, the hip predicted to
+// move with the COM to its pre-impact position (heading frame, relative to the stance foot).
+// With no room left, ℓ_x is under the hip. (The lateral reach is stepping.y_max's: counting
+// ℓ_y in the reach cost lateral pushes, docs/controller.md.)
+void boundByReach(const ControllerModel& m, ControllerData& d) {
+  ControllerStatus& st = d.st;
+  const ControllerData::Tick& k = d.tick;
+  const double r = m.cfg.step_reach * m.leg_length[1 - k.side];
+  const double hip_x = (k.R.transpose() * (k.hip_sw - k.p_st).head<2>()).x() + st.pre_impact_p.x() - st.com_rel.x();
+  const double h = k.hip_sw.z() - k.p_st.z();
+  const double room = std::sqrt(std::max(0.0, r * r - h * h));
+  st.step.x() = std::clamp(st.step.x(), hip_x - room, hip_x + room);
+}
+
 }  // namespace
 
 void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState& s) {
@@ -137,6 +154,7 @@ void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState
   st.step.x() = std::clamp(st.step.x(), -cfg.step_x_max, cfg.step_x_max);
   // The swing foot lands on its own side: y·mir ∈ [−max, −min] in left stance (mir = 1).
   st.step.y() = k.mir * std::clamp(k.mir * st.step.y(), -cfg.step_y_max, -cfg.step_y_min);
+  if (cfg.step_reach > 0) boundByReach(m, d);
 }
 
 }  // namespace hzdhlip::control
