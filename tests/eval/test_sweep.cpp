@@ -149,6 +149,36 @@ TEST(Sweep, SuccessRegionCountsOnlyRunsEndingInside) {
   }
 }
 
+// success_vx_rmse: a run that does not fall but tracks the velocity worse than the bound is
+// not a success, and says by how much; the cell keeps the worst vx_rmse of its runs that
+// stood (a fallen run's metric covers only the time before the fall).
+TEST(Sweep, SuccessVxRmseCountsOnlyRunsThatTrackTheVelocity) {
+  const Sweep s = parseSweep(std::string(kSweep) + "success_vx_rmse: 0.05\n", "s", ".");
+  EXPECT_DOUBLE_EQ(s.success_vx_rmse, 0.05);
+  const auto specs = expand(s);
+  auto outcomes = syntheticOutcomes(specs.size());
+  for (auto& o : outcomes) o.vx_rmse = 0.03;
+  outcomes[0].vx_rmse = 0.061;  // stood, but tracked worse than 0.05
+  outcomes[1].vx_rmse = 0.05;   // on the bound: a success
+  outcomes[2].fell = true;
+  outcomes[2].vx_rmse = 0.2;    // fell: not counted in max_vx_rmse
+  const auto cells = summarise(s, specs, outcomes);
+  EXPECT_EQ(cells[0].successes, 1);
+  ASSERT_EQ(cells[0].fall_reasons.size(), 1u);
+  EXPECT_NE(cells[0].fall_reasons[0].find("did not fall but vx_rmse 0.0610 m/s > success_vx_rmse 0.05"), std::string::npos)
+      << cells[0].fall_reasons[0];
+  EXPECT_DOUBLE_EQ(cells[0].max_vx_rmse, 0.061);
+  EXPECT_EQ(cells[1].successes, 1);
+  EXPECT_DOUBLE_EQ(cells[1].max_vx_rmse, 0.03);
+  EXPECT_FALSE(s.success(outcomes[0]));
+  EXPECT_TRUE(s.success(outcomes[1]));
+  // Without the key the tracking does not matter.
+  EXPECT_TRUE(parseSweep(kSweep, "s", ".").success(outcomes[0]));
+  for (const char* bad : {"success_vx_rmse: 0\n", "success_vx_rmse: -0.1\n", "success_vx_rmse: fast\n"}) {
+    testing::expectInputErrorNaming([&] { parseSweep(std::string(kSweep) + bad, "s", "."); }, "success_vx_rmse", bad);
+  }
+}
+
 TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {
   const Sweep s = parseSweep(kSweep, "sweep.yaml", ".");
   const auto specs = expand(s);

@@ -147,6 +147,8 @@ const Schema<Sweep>& sweepSchema() {
     c.custom("axes", "list", "{name, key, values}", "", "cells are the Cartesian product of the axes' values", readAxes);
     c.integer("success_steps", &Sweep::success_steps, Range::between(1, 1000), "",
               "a push counts as recovered only within this many steps");
+    c.number("success_vx_rmse", &Sweep::success_vx_rmse, Range::above(0), "m/s",
+             "a run succeeds only if its vx_rmse (the scenario's metric) is at most this");
     c.custom("success_region", "mapping", "{x: [min, max], y: [min, max]}", "m",
              "a run succeeds only if the torso also ends inside this box (world frame)", readRegion);
     c.custom("group_by", "list", "axis names", "", "a second table per combination of these axes",
@@ -253,7 +255,7 @@ std::vector<RunSpec> expand(const Sweep& sweep) {
 }
 
 bool Sweep::success(const RunOutcome& o) const {
-  return o.success(success_steps) &&
+  return o.success(success_steps) && (success_vx_rmse <= 0 || o.vx_rmse <= success_vx_rmse) &&
          (!has_region ||
           (o.final_x >= region_x[0] && o.final_x <= region_x[1] && o.final_y >= region_y[0] && o.final_y <= region_y[1]));
 }
@@ -415,6 +417,7 @@ std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSp
     ++c.runs;
     if (!o.ok) ++c.errors;
     if (o.ok) c.max_foothold_height = std::max(c.max_foothold_height, o.max_foothold_height);
+    if (o.ok && !o.fell) c.max_vx_rmse = std::max(c.max_vx_rmse, o.vx_rmse);
     if (o.fell) {
       ++c.falls;
       c.fall_reasons.push_back("repeat " + std::to_string(specs[i].repeat) + ": " + o.fall_reason);
@@ -422,8 +425,13 @@ std::vector<CellSummary> summariseBy(const Sweep& sweep, const std::vector<RunSp
     if (sweep.success(o)) {
       ++c.successes;
     } else if (o.success(sweep.success_steps)) {
-      c.fall_reasons.push_back("repeat " + std::to_string(specs[i].repeat) + ": did not fall but ended outside success_region, at (" +
-                               fmt::format("{:.2f}, {:.2f}", o.final_x, o.final_y) + ") m");
+      const std::string run = "repeat " + std::to_string(specs[i].repeat) + ": did not fall but ";
+      if (sweep.success_vx_rmse > 0 && o.vx_rmse > sweep.success_vx_rmse) {
+        c.fall_reasons.push_back(run + fmt::format("vx_rmse {:.4f} m/s > success_vx_rmse {:g}", o.vx_rmse, sweep.success_vx_rmse));
+      } else {
+        c.fall_reasons.push_back(run + "ended outside success_region, at (" +
+                                 fmt::format("{:.2f}, {:.2f}", o.final_x, o.final_y) + ") m");
+      }
     }
     if (o.ok && o.recovered > 0) {
       recovered_count[c_i] += 1;

@@ -37,6 +37,7 @@ struct Sweep {
   int repeats = 1;
   std::vector<Axis> axes;
   int success_steps = -1;           // > 0: a push counts only if recovered within this many steps
+  double success_vx_rmse = -1;      // > 0: a run succeeds only if its vx_rmse is at most this [m/s]
   std::vector<int> group_by;        // axis indices to summarise by (empty: no groups)
   // success_region: a run succeeds only if the torso ends inside this box (world x, y [m]),
   // e.g. on and across a terrain patch rather than walked around it.
@@ -78,6 +79,7 @@ struct CellSummary {
   int recovered_runs = 0;           // the runs mean_recovery_steps is over (ok, >= 1 push recovered)
   int max_recovery_steps = 0;
   double max_foothold_height = 0;   // over the cell's runs [m]
+  double max_vx_rmse = 0;           // over the cell's runs that did not fall [m/s]
   std::vector<std::string> fall_reasons;  // one per fallen run: "repeat R: reason"
 };
 

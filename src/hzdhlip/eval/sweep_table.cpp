@@ -26,7 +26,8 @@ nlohmann::json rowsJson(const std::vector<CellSummary>& rows) {
     a.push_back({{"values", c.labels}, {"runs", c.runs}, {"successes", c.successes},
                  {"success_rate", c.success_rate}, {"falls", c.falls}, {"errors", c.errors},
                  {"mean_recovery_steps", c.mean_recovery_steps}, {"max_recovery_steps", c.max_recovery_steps},
-                 {"max_foothold_height", c.max_foothold_height}, {"fall_reasons", c.fall_reasons}});
+                 {"max_foothold_height", c.max_foothold_height}, {"max_vx_rmse", c.max_vx_rmse},
+                 {"fall_reasons", c.fall_reasons}});
   }
   return a;
 }
@@ -35,14 +36,15 @@ void printRows(std::ostream& out, const std::vector<std::string>& cols, const st
   out << std::left;
   for (const auto& n : cols) out << std::setw(16) << n;
   out << std::setw(8) << "runs" << std::setw(10) << "success" << std::setw(8) << "falls" << std::setw(8)
-      << "errors" << std::setw(16) << "recovery" << "foothold [m]" << "\n";
+      << "errors" << std::setw(16) << "recovery" << std::setw(14) << "foothold [m]" << "vx_rmse max" << "\n";
   for (const auto& c : rows) {
     for (const auto& l : c.labels) out << std::setw(16) << l;
     std::ostringstream rate, rec;
     rate << std::fixed << std::setprecision(0) << 100 * c.success_rate << "%";
     rec << std::fixed << std::setprecision(1) << c.mean_recovery_steps << " (max " << c.max_recovery_steps << ")";
     out << std::setw(8) << c.runs << std::setw(10) << rate.str() << std::setw(8) << c.falls << std::setw(8)
-        << c.errors << std::setw(16) << rec.str() << std::fixed << std::setprecision(3) << c.max_foothold_height << std::defaultfloat << "\n";
+        << c.errors << std::setw(16) << rec.str() << std::fixed << std::setprecision(3) << std::setw(14)
+        << c.max_foothold_height << std::setprecision(4) << c.max_vx_rmse << std::defaultfloat << "\n";
   }
 }
 }  // namespace
@@ -64,11 +66,12 @@ nlohmann::json tableJson(const SweepTable& t) {
 std::string tableCsv(const SweepTable& t) {
   std::ostringstream csv;
   for (const auto& n : t.axes) csv << n << ",";
-  csv << "runs,successes,success_rate,falls,errors,mean_recovery_steps,max_recovery_steps,max_foothold_height\n";
+  csv << "runs,successes,success_rate,falls,errors,mean_recovery_steps,max_recovery_steps,max_foothold_height,max_vx_rmse\n";
   for (const auto& c : t.cells) {
     for (const auto& l : c.labels) csv << '"' << l << "\",";
     csv << c.runs << "," << c.successes << "," << c.success_rate << "," << c.falls << "," << c.errors << ","
-        << c.mean_recovery_steps << "," << c.max_recovery_steps << "," << c.max_foothold_height << "\n";
+        << c.mean_recovery_steps << "," << c.max_recovery_steps << "," << c.max_foothold_height << "," << c.max_vx_rmse
+        << "\n";
   }
   return csv.str();
 }

@@ -29,11 +29,11 @@ SweepTable makeTable(const std::string& sweep_file, const Sweep& sweep, const st
 
 // {"sweep", "runs", "axes", "success_steps", "cells": [{values, runs, successes,
 // success_rate, falls, errors, mean_recovery_steps, max_recovery_steps,
-// max_foothold_height, fall_reasons}], "group_by", "groups"}.
+// max_foothold_height, max_vx_rmse, fall_reasons}], "group_by", "groups"}.
 nlohmann::json tableJson(const SweepTable& table);
 
 // Header "AXIS,...,runs,successes,success_rate,falls,errors,mean_recovery_steps,
-// max_recovery_steps,max_foothold_height", one row per cell.
+// max_recovery_steps,max_foothold_height,max_vx_rmse", one row per cell.
 std::string tableCsv(const SweepTable& table);
 
 // The table, the falls and the groups as text.
