@@ -187,6 +187,15 @@ TEST(HzdConfig, DefaultFileLoadsAndBadKeysAreNamed) {
   }
   EXPECT_THROW(loadHzdConfig(f), InputError);
   EXPECT_THROW(loadHzdConfig("/nonexistent/hzd.yaml"), InputError);
+  // An integer key without an upper bound still has its type's: beyond it one error naming
+  // the key, not a wrapped value (the fuzzer's finding: max_iterations 1.5e71).
+  for (const char* big : {"max_iterations: 150333333333333333333333333333333333333333333333333333333333333333333330\n",
+                          "max_iterations: 3000000000\n", "max_iterations: 1.0e300\n"}) {
+    {
+      std::ofstream(f) << big;
+    }
+    testing::expectInputErrorNaming([&] { loadHzdConfig(f); }, "max_iterations", big);
+  }
 }
 
 // The terrain options: absent = off; a sub-map turns its mechanism on with its defaults for

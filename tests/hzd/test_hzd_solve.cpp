@@ -308,9 +308,8 @@ TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
 
 // The config's mu_init is IPOPT's first barrier parameter of a cold start: three cold solves
 // of the coarse problem stopped after 3 iterations, two with the default 0.1 and one with
-// 1e-3. The two with 0.1 end at nearly the same point (measured 1.2e-5 apart, 1.1e-4 after a
-// full solve: a second solve in the same process is not bitwise the first), the one with 1e-3
-// far from it (measured 94); a key that did not reach IPOPT would give three nearly equal points.
+// 1e-3. The two with 0.1 end at the same point (bitwise: the next test), the one with 1e-3 far
+// from it (measured 94); a key that did not reach IPOPT would give three equal points.
 TEST(HzdSolve, MuInitSetsTheFirstBarrierParameterOfColdStarts) {
   const Biped biped = loadBiped(defaultRobotConfigPath());
   auto threeIterations = [&](double mu_init) {
@@ -326,6 +325,22 @@ TEST(HzdSolve, MuInitSetsTheFirstBarrierParameterOfColdStarts) {
                (a - c).cwiseAbs().maxCoeff());
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-2);
   EXPECT_GT((a - c).cwiseAbs().maxCoeff(), 1.0);
+}
+
+// A solve does not depend on the solves before it in the same process: three cold solves of
+// the coarse problem, stopped after 10 iterations, end at bitwise the same point. (MUMPS's
+// SCOTCH ordering draws from a process-wide random generator, which solveGait resets; without
+// the reset the points were 75 apart after 10 iterations, and full solves of the coarse
+// 0.2 m/s gait took 108, 63 and 64 iterations.)
+TEST(HzdSolve, RepeatedSolvesInOneProcessAreBitwiseEqual) {
+  const Biped biped = loadBiped(defaultRobotConfigPath());
+  HzdConfig c = coarseConfig();
+  c.max_iterations = 10;
+  const GaitProblem p(biped, c, kVx);
+  const Eigen::VectorXd a = solveGait(p).x, b = solveGait(p).x, d = solveGait(p).x;
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((a - d).cwiseAbs().maxCoeff(), 0.0);
 }
 
 // ---- Command line: failures write nothing.

@@ -3,6 +3,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <dlfcn.h>
 
 #include <cstdio>
 #include <ctime>
@@ -14,6 +15,26 @@
 
 namespace hzdhlip::hzd {
 namespace {
+
+// MUMPS's SCOTCH ordering (mumps_pivot_order 3) draws from SCOTCH's process-wide random
+// generator, so a second solve in one process got another ordering, other round-off and other
+// iterates (the coarse 0.2 m/s gait: 108, then 63 and 64 iterations). Resetting it before each
+// solve makes every solve that of a fresh process. SCOTCH is a dependency of IPOPT's MUMPS, not
+// of ours: its reset is looked up in the dependency tree of the library that holds IPOPT (which
+// also works where that library was loaded privately, as in the Python module); without SCOTCH
+// there is nothing to reset. Solves running at once in one process still share the generator.
+void resetOrderingRandomness() {
+  using Reset = void (*)();
+  static const Reset reset = []() -> Reset {
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&IpoptApplicationFactory), &info) == 0 || info.dli_fname == nullptr) {
+      return nullptr;
+    }
+    void* ipopt = dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD);
+    return ipopt ? reinterpret_cast<Reset>(dlsym(ipopt, "SCOTCH_randomReset")) : nullptr;
+  }();
+  if (reset) reset();
+}
 
 const char* returnName(Ipopt::SolverReturn s) {
   using namespace Ipopt;
@@ -160,6 +181,7 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw InputError("hzd config: IPOPT rejected the options");
   }
+  resetOrderingRandomness();
   const Ipopt::ApplicationReturnStatus ret = app->OptimizeTNLP(nlp);
 
   GaitSolution s;

@@ -9,7 +9,9 @@
 //   s.read(root, scenario, yaml::Where{file, ""});
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +61,14 @@ class Schema {
   Schema& integer(std::string key, T S::*f, yaml::Range r, std::string unit, std::string doc) {
     const std::string range = r.text() + (r.reason.empty() ? "" : " (" + r.reason + ")");
     return add({std::move(key), "integer", range, std::move(unit), std::move(doc),
-                [f, r](S& s, const YAML::Node& n, const yaml::Where& at) { s.*f = static_cast<T>(yaml::integer(n, at, r)); },
+                [f, r](S& s, const YAML::Node& n, const yaml::Where& at) {
+                  const std::int64_t v = yaml::integer(n, at, r);
+                  if (v < std::numeric_limits<T>::min() || v > std::numeric_limits<T>::max()) {
+                    at.fail("expected an integer of at most " + std::to_string(std::numeric_limits<T>::max()) +
+                            " in size, got " + n.Scalar());
+                  }
+                  s.*f = static_cast<T>(v);
+                },
                 [f](const S& s) { return std::to_string(s.*f); },
                 [f, r](const S& s, const yaml::Where& at) { yaml::checkNumber(static_cast<double>(s.*f), at, r); }});
   }

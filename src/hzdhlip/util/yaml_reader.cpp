@@ -131,7 +131,9 @@ std::int64_t integer(const YAML::Node& n, const Where& at, const Range& r) {
   } catch (const YAML::Exception&) {
     at.fail(what + ", got " + shown(n));
   }
-  if (!std::isfinite(x) || x != std::floor(x) || !r.contains(x)) {
+  // Beyond 2^53 a double no longer holds every integer (and beyond 2^63 the cast is undefined).
+  constexpr double kExact = 9007199254740992.0;
+  if (!std::isfinite(x) || x != std::floor(x) || !r.contains(x) || std::abs(x) > kExact) {
     at.fail(what + (r.reason.empty() ? "" : " (" + r.reason + ")") + ", got " + n.Scalar());
   }
   return static_cast<std::int64_t>(x);
