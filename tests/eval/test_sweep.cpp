@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "hzdhlip/eval/sweep.hpp"
+#include "hzdhlip/eval/sweep_table.hpp"
 #include "hzdhlip/sim/scenario.hpp"
 #include "hzdhlip/util/error.hpp"
 #include "hzdhlip/util/files.hpp"
@@ -177,6 +178,24 @@ TEST(Sweep, SuccessVxRmseCountsOnlyRunsThatTrackTheVelocity) {
   for (const char* bad : {"success_vx_rmse: 0\n", "success_vx_rmse: -0.1\n", "success_vx_rmse: fast\n"}) {
     testing::expectInputErrorNaming([&] { parseSweep(std::string(kSweep) + bad, "s", "."); }, "success_vx_rmse", bad);
   }
+}
+
+// The summary JSON names the success criteria it was counted with (null where a key is unset).
+TEST(Sweep, TableJsonCarriesTheSuccessCriteria) {
+  const Sweep s = parseSweep(std::string(kSweep) + "success_steps: 4\nsuccess_vx_rmse: 0.05\n" +
+                                 "success_region: {x: [2.0, 6.0], y: [-0.8, 0.8]}\n",
+                             "s.yaml", ".");
+  const auto specs = expand(s);
+  const nlohmann::json j = tableJson(makeTable("s.yaml", s, specs, syntheticOutcomes(specs.size())));
+  EXPECT_EQ(j.at("success_steps"), 4);
+  EXPECT_DOUBLE_EQ(j.at("success_vx_rmse").get<double>(), 0.05);
+  EXPECT_EQ(j.at("success_region").at("x"), nlohmann::json({2.0, 6.0}));
+  EXPECT_EQ(j.at("success_region").at("y"), nlohmann::json({-0.8, 0.8}));
+  const Sweep plain = parseSweep(kSweep, "s.yaml", ".");
+  const nlohmann::json k = tableJson(makeTable("s.yaml", plain, specs, syntheticOutcomes(specs.size())));
+  EXPECT_TRUE(k.at("success_steps").is_null());
+  EXPECT_TRUE(k.at("success_vx_rmse").is_null());
+  EXPECT_TRUE(k.at("success_region").is_null());
 }
 
 TEST(Sweep, ProcessPoolReturnsOutcomesInOrderAndSurvivesCrashes) {

@@ -12,6 +12,12 @@ SweepTable makeTable(const std::string& sweep_file, const Sweep& sweep, const st
   t.sweep = sweep_file;
   t.runs = specs.size();
   t.success_steps = sweep.success_steps;
+  t.success_vx_rmse = sweep.success_vx_rmse;
+  t.has_region = sweep.has_region;
+  for (int i = 0; i < 2; ++i) {
+    t.region_x[i] = sweep.region_x[i];
+    t.region_y[i] = sweep.region_y[i];
+  }
   for (const auto& a : sweep.axes) t.axes.push_back(a.name);
   for (const int g : sweep.group_by) t.group_axes.push_back(sweep.axes[static_cast<size_t>(g)].name);
   t.cells = summarise(sweep, specs, outcomes);
@@ -55,6 +61,9 @@ nlohmann::json tableJson(const SweepTable& t) {
   j["runs"] = t.runs;
   j["axes"] = t.axes;
   j["success_steps"] = t.success_steps > 0 ? nlohmann::json(t.success_steps) : nlohmann::json();
+  j["success_vx_rmse"] = t.success_vx_rmse > 0 ? nlohmann::json(t.success_vx_rmse) : nlohmann::json();
+  j["success_region"] = t.has_region ? nlohmann::json({{"x", {t.region_x[0], t.region_x[1]}}, {"y", {t.region_y[0], t.region_y[1]}}})
+                                     : nlohmann::json();
   j["cells"] = rowsJson(t.cells);
   if (!t.groups.empty()) {
     j["group_by"] = t.group_axes;

@@ -18,6 +18,9 @@ struct SweepTable {
   std::string sweep;                    // the sweep file
   size_t runs = 0;
   int success_steps = -1;
+  double success_vx_rmse = -1;          // > 0: the sweep's success_vx_rmse [m/s]
+  bool has_region = false;              // the sweep's success_region (world x, y [m])
+  double region_x[2] = {0, 0}, region_y[2] = {0, 0};
   std::vector<std::string> axes;        // axis names, one per cell label
   std::vector<CellSummary> cells;
   std::vector<std::string> group_axes;  // group_by's axis names (empty: no groups)
@@ -27,7 +30,7 @@ struct SweepTable {
 SweepTable makeTable(const std::string& sweep_file, const Sweep& sweep, const std::vector<RunSpec>& specs,
                      const std::vector<RunOutcome>& outcomes);
 
-// {"sweep", "runs", "axes", "success_steps", "cells": [{values, runs, successes,
+// {"sweep", "runs", "axes", "success_steps", "success_vx_rmse", "success_region", "cells": [{values, runs, successes,
 // success_rate, falls, errors, mean_recovery_steps, max_recovery_steps,
 // max_foothold_height, max_vx_rmse, fall_reasons}], "group_by", "groups"}.
 nlohmann::json tableJson(const SweepTable& table);
