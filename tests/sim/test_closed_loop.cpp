@@ -198,5 +198,38 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
   EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
 }
 
+// The capture plan (stepping.capture): three 6 N s lateral pushes toward the stance side (the
+// first step is held at stepping.y_min; phases of data/sweeps/push_lateral_choose.yaml). With
+// the defaults each is recovered within 3, 3 and 4 steps (measured 3, 3, 4); with
+// `stepping: {capture: 0}` the two-step deadbeat takes 4, 4 and 6.
+TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
+  const struct {
+    double fy, t;
+    int with, without;  // at most / more than this many recovery steps
+  } cases[3] = {{-60, 5.283, 3, 3}, {60, 5.094, 3, 3}, {-60, 5.132, 4, 4}};
+  for (const auto& c : cases) {
+    for (const bool capture : {true, false}) {
+      Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
+      ASSERT_EQ(sc.pushes.size(), 1u);
+      sc.pushes[0].t = c.t;
+      sc.pushes[0].force = Eigen::Vector3d(0, c.fy, 0);
+      if (!capture) sc.controller_overrides = YAML::Load("stepping: {capture: 0}");
+      const SimResult r = simulate(setup(), sc);
+      const std::string what = "push fy = " + std::to_string(c.fy) + " N at t = " + std::to_string(c.t) + " s";
+      ASSERT_EQ(r.pushes.size(), 1u);
+      std::printf("  %s, capture %s: %s, %d steps\n", what.c_str(), capture ? "on" : "off", r.fell ? "fell" : "stood",
+                  r.pushes[0].recovery_steps);
+      EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
+      testing::expectPushReachedTheRobot(r.pushes[0], sc, what);
+      EXPECT_TRUE(r.pushes[0].recovered) << what;
+      if (capture) {
+        EXPECT_LE(r.pushes[0].recovery_steps, c.with) << what;
+      } else {
+        EXPECT_GT(r.pushes[0].recovery_steps, c.without) << what;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hzdhlip::sim

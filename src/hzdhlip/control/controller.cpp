@@ -42,6 +42,7 @@ void Controller::reset(const RobotState& s) {
   d.t_prev = s.t;
   d.new_step = true;
   d.retimed = false;
+  d.capture_next = d.capture_now = d.saturated = d.saturated_prev = false;
   d.warned_clamp = false;
   d.com_z_jump = d.swing_z_jump = 0;
   d.uneven_left = m.cfg.uneven_steps == 0 ? 1 : 0;  // steps 0: uneven everywhere

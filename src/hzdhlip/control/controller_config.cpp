@@ -80,6 +80,8 @@ void steppingKeys(Schema<C>& c) {
            "... or this late (min = max = 1: the step time is not chosen)");
   c.number("stepping.timing.min_remaining", &C::step_timing_min_remaining, nonNegative(), "s",
            "a chosen step end is at least this far ahead");
+  c.number("stepping.capture", &C::step_capture, nonNegative(), "m/s",
+           "after a step held at a lateral bound: a one-step plan (ℓ_y and the next step's end) that reaches the next orbit within this replaces the deadbeat's; 0: off");
   c.number("stepping.integral.gain_x", &C::step_integral_gain, nonNegative(), "m/(m/s)",
            "sagittal integral action per step on the pre-impact v_x error; 0: off");
   c.number("stepping.integral.error_max_x", &C::step_integral_error_max, nonNegative(), "m/s", "its error clip");

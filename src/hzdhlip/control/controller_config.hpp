@@ -63,6 +63,11 @@ struct ControllerConfig {
   double step_timing_min = 0.7;
   double step_timing_max = 1.6;
   double step_timing_min_remaining = 0.1;   // [s]
+  // Capture plan: after a step whose ℓ_y was held at a bound (or whose end was moved), the
+  // lateral step that brings the next touchdown's state within step_capture (in (λ Δp, Δv))
+  // of the next stance's orbit in one step, the next step's end free in the timing range,
+  // replaces the two-step deadbeat's; the next step then ends where it does. 0: off.
+  double step_capture = 0.1;                // [m/s]
   double touchdown_height = 0.003;    // without contact flags: touchdown when the swing foot
                                       //   is this low above the stance foot and descending [m]
   // --- swing ---------------------------------------------------------------------------

@@ -114,6 +114,8 @@ struct ControllerData {
   bool retimed = false;
   double anchor_tau = 0, anchor_t = 0, phase_rate = 0;
   double step_end = 0;  // the chosen end of this step, from its start [s]
+  bool capture_next = false, capture_now = false;  // capture plan (stage_stepping.cpp)
+  bool saturated = false, saturated_prev = false;  // this / the last step's ℓ_y held at a bound
 
   // This tick's intermediate results, written by one stage and read by the later ones.
   struct Tick {

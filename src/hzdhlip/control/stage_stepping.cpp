@@ -12,7 +12,9 @@
 // (stage_touchdown.cpp). Step timing: T_end = T_S · τ_td while ℓ_R,y is within its bounds
 // below; when it is not, T_end is moved within [timing.min, timing.max] · T_S · τ_td (at least
 // timing.min_remaining ahead) to where ℓ_R,y exceeds them least, and the gait phase τ is
-// re-timed to reach τ_td at T_end (stage_touchdown.cpp). Then
+// re-timed to reach τ_td at T_end (stage_touchdown.cpp). After a step held at a lateral bound,
+// a capture plan may replace ℓ_R,y by a one-step plan with the next step's end (capturePlan).
+// Then
 //   low-pass  ℓ ← ℓ + dt / (filter_time + dt) · (ℓ_R − ℓ)   (restarted each step, held
 //             after τ = 1)
 //   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max],
@@ -50,6 +52,35 @@ double excess(const ControllerConfig& cfg, const Eigen::Vector2d& l, double mir)
   return std::abs(mir * l.y() - std::clamp(mir * l.y(), -cfg.step_y_max, -cfg.step_y_min));
 }
 
+// The distance of the state z = (p, v) from (p*, v*) in velocity units, squared:
+// (λ (p − p*))² + (v − v*)² [(m/s)²].
+double orbitError(const Hlip& hl, const Eigen::Vector2d& z, double p_star, double v_star) {
+  const double ep = hl.lambda() * (z[0] - p_star), ev = z[1] - v_star;
+  return ep * ep + ev * ev;
+}
+
+// The second half of a capture plan (capturePlan, made in the previous step): this step's end
+// Th in [lo, hi] whose predicted lateral pre-impact state is nearest this stance's orbit (ties
+// within 1e-6 (m/s)²: nearest Th_nom).
+double captureStepTime(ControllerData& d, const Hlip& hl, double elapsed, double lo, double hi, double Th_nom,
+                       int candidates) {
+  const ControllerStatus& st = d.st;
+  const auto error = [&](double Th) {
+    return orbitError(hl, hl.predictPreImpact(st.com_rel.y(), st.com_vel_alip.y(), Th - elapsed), st.nominal_p.y(),
+                      st.nominal_v.y());
+  };
+  double best = Th_nom, best_e = error(Th_nom);
+  for (int i = 0; i < candidates; ++i) {
+    const double Th = lo + (hi - lo) * i / (candidates - 1);
+    const double e = error(Th);
+    if (e < best_e - 1e-6 || (e <= best_e + 1e-6 && std::abs(Th - Th_nom) < std::abs(best - Th_nom))) {
+      best = Th;
+      best_e = e;
+    }
+  }
+  return best;
+}
+
 // Step timing: the step's end Th (from its start) within [timing_min, timing_max] × Th_nom and
 // at least timing_min_remaining ahead. The nominal Th_nom while ℓ_R,y is within its bounds,
 // else the candidate (16 between the limits) whose ℓ_R,y exceeds them least (ties within
@@ -66,8 +97,8 @@ double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& h
   stepLaw(m, d, hl, Th_nom - elapsed);
   evaluated = Th_nom;
   double best = Th_nom, best_ex = excess(cfg, d.st.step_raw, k.mir);
-  if (best_ex == 0) return Th_nom;
   constexpr int kCandidates = 16;
+  if (best_ex == 0) return d.capture_now ? captureStepTime(d, hl, elapsed, lo, hi, Th_nom, kCandidates) : Th_nom;
   constexpr double kTie = 1e-4;  // m: excesses this close count as equal
   for (int i = 0; i < kCandidates; ++i) {
     const double Th = lo + (hi - lo) * i / (kCandidates - 1);
@@ -96,6 +127,48 @@ void retime(ControllerData& d, double t, double elapsed, double Th) {
   k.Tp = 1.0 / d.phase_rate;
 }
 
+// The capture plan. The two-step deadbeat, after a step held at a lateral bound (a push that
+// asked for a crossing step), reaches the orbit two touchdowns later than it would have; a
+// longer or shorter next step can reach it at the next one. So after such a step, when the
+// deadbeat's ℓ_R,y would leave the next touchdown's lateral state further than
+// stepping.capture from the next stance's orbit, ℓ_y is the one (within its bounds) that, with
+// the next step's end T free in [timing.min, timing.max] · Th_nom, brings it nearest, if that
+// is within stepping.capture; the next step then ends where its state is nearest the orbit
+// (captureStepTime). For each T the state at the next touchdown is affine in ℓ,
+// x(ℓ) = flow(z − (ℓ, 0), T), so the nearest ℓ is a least-squares solution.
+void capturePlan(const ControllerModel& m, ControllerData& d, const Hlip& hl, const HlipOrbitState& next,
+                 double Th_nom) {
+  const ControllerConfig& cfg = m.cfg;
+  const double gate = cfg.step_capture;
+  if (gate <= 0 || !d.saturated_prev || d.uneven()) return;
+  ControllerStatus& st = d.st;
+  const ControllerData::Tick& k = d.tick;
+  const double zp = st.pre_impact_p.y(), zv = st.pre_impact_v.y();
+  const auto bounded = [&](double l) { return k.mir * std::clamp(k.mir * l, -cfg.step_y_max, -cfg.step_y_min); };
+  const double l_db = bounded(st.step_raw.y());
+  const double e_db = orbitError(hl, hl.flow(zp - l_db, zv, Th_nom), next.p, next.v);
+  if (e_db <= gate * gate) return;
+  double best_l = l_db, best_e = e_db;
+  const double lam = hl.lambda();
+  constexpr int kCandidates = 16;
+  for (int i = 0; i < kCandidates; ++i) {
+    const double f = static_cast<double>(i) / (kCandidates - 1);
+    const double T = (cfg.step_timing_min + (cfg.step_timing_max - cfg.step_timing_min) * f) * Th_nom;
+    const Eigen::Vector2d x0 = hl.flow(zp, zv, T);
+    const Eigen::Vector2d a(lam * (x0[0] - next.p), x0[1] - next.v);
+    const Eigen::Vector2d b(-lam * std::cosh(lam * T), -lam * std::sinh(lam * T));
+    const double l = bounded(-a.dot(b) / b.squaredNorm());
+    const double e = orbitError(hl, hl.flow(zp - l, zv, T), next.p, next.v);
+    if (e < best_e) {
+      best_e = e;
+      best_l = l;
+    }
+  }
+  if (best_l == l_db || best_e > gate * gate) return;
+  st.step_raw.y() = best_l;
+  d.capture_next = true;
+}
+
 // ℓ_R from the H-LIP's orbit and prediction: writes the nominal orbit, z_R⁻ and step_raw.
 void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) {
   ControllerStatus& st = d.st;
@@ -119,6 +192,10 @@ void regulate(const ControllerModel& m, ControllerData& d, const RobotState& s) 
   if (Th != Th_nom || d.retimed) retime(d, s.t, elapsed, Th);
   st.hlip_period = Th;
   if (Th != evaluated) stepLaw(m, d, hl, Th - elapsed);  // the step law of the chosen end
+  if (k.tau < 1.0) {
+    d.capture_next = false;  // after τ = 1 the step is held, and so is its plan
+    capturePlan(m, d, hl, k.right ? p2.left : p2.right, Th_nom);
+  }
 }
 
 // The sagittal reach: ℓ_x within sqrt((reach · L)² − h²) of the swing hip's x at touchdown,
@@ -153,7 +230,9 @@ void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState
   d.new_step = false;
   st.step.x() = std::clamp(st.step.x(), -cfg.step_x_max, cfg.step_x_max);
   // The swing foot lands on its own side: y·mir ∈ [−max, −min] in left stance (mir = 1).
+  const double y_free = st.step.y();
   st.step.y() = k.mir * std::clamp(k.mir * st.step.y(), -cfg.step_y_max, -cfg.step_y_min);
+  if (k.tau < 1.0) d.saturated = std::abs(st.step.y() - y_free) > 1e-3;
   if (cfg.step_reach > 0) boundByReach(m, d);
 }
 

@@ -77,6 +77,10 @@ void touchdown(const ControllerModel& m, ControllerData& d, double t, double tau
   d.stance_yaw_td = hy >= 0 ? q[hy] : 0.0;
   d.heading_td = st.heading;
   d.new_step = true;
+  d.capture_now = d.capture_next;
+  d.capture_next = false;
+  d.saturated_prev = d.saturated || d.retimed;
+  d.saturated = false;
   d.retimed = false;
 }
 
