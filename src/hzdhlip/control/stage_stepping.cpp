@@ -59,26 +59,33 @@ double orbitError(const Hlip& hl, const Eigen::Vector2d& z, double p_star, doubl
   return ep * ep + ev * ev;
 }
 
+// The step end among 16 candidates evenly in [lo, hi] (and Th_nom, whose cost is cost_nom)
+// of least cost(Th); costs within `tie` count as equal, and the nearest Th_nom wins among them.
+template <class Cost>
+double leastCostEnd(double lo, double hi, double Th_nom, double cost_nom, double tie, Cost&& cost) {
+  constexpr int kCandidates = 16;
+  double best = Th_nom, best_c = cost_nom;
+  for (int i = 0; i < kCandidates; ++i) {
+    const double Th = lo + (hi - lo) * i / (kCandidates - 1);
+    const double c = cost(Th);
+    if (c < best_c - tie || (c <= best_c + tie && std::abs(Th - Th_nom) < std::abs(best - Th_nom))) {
+      best = Th;
+      best_c = c;
+    }
+  }
+  return best;
+}
+
 // The second half of a capture plan (capturePlan, made in the previous step): this step's end
 // Th in [lo, hi] whose predicted lateral pre-impact state is nearest this stance's orbit (ties
 // within 1e-6 (m/s)²: nearest Th_nom).
-double captureStepTime(ControllerData& d, const Hlip& hl, double elapsed, double lo, double hi, double Th_nom,
-                       int candidates) {
+double captureStepTime(const ControllerData& d, const Hlip& hl, double elapsed, double lo, double hi, double Th_nom) {
   const ControllerStatus& st = d.st;
   const auto error = [&](double Th) {
     return orbitError(hl, hl.predictPreImpact(st.com_rel.y(), st.com_vel_alip.y(), Th - elapsed), st.nominal_p.y(),
                       st.nominal_v.y());
   };
-  double best = Th_nom, best_e = error(Th_nom);
-  for (int i = 0; i < candidates; ++i) {
-    const double Th = lo + (hi - lo) * i / (candidates - 1);
-    const double e = error(Th);
-    if (e < best_e - 1e-6 || (e <= best_e + 1e-6 && std::abs(Th - Th_nom) < std::abs(best - Th_nom))) {
-      best = Th;
-      best_e = e;
-    }
-  }
-  return best;
+  return leastCostEnd(lo, hi, Th_nom, error(Th_nom), 1e-6, error);
 }
 
 // Step timing: the step's end Th (from its start) within [timing_min, timing_max] × Th_nom and
@@ -96,21 +103,14 @@ double chooseStepTime(const ControllerModel& m, ControllerData& d, const Hlip& h
   if (hi <= lo || end - elapsed < cfg.step_timing_min_remaining || k.tau >= d.st.touchdown_phase) return end;
   stepLaw(m, d, hl, Th_nom - elapsed);
   evaluated = Th_nom;
-  double best = Th_nom, best_ex = excess(cfg, d.st.step_raw, k.mir);
-  constexpr int kCandidates = 16;
-  if (best_ex == 0) return d.capture_now ? captureStepTime(d, hl, elapsed, lo, hi, Th_nom, kCandidates) : Th_nom;
+  const double ex_nom = excess(cfg, d.st.step_raw, k.mir);
+  if (ex_nom == 0) return d.capture_now ? captureStepTime(d, hl, elapsed, lo, hi, Th_nom) : Th_nom;
   constexpr double kTie = 1e-4;  // m: excesses this close count as equal
-  for (int i = 0; i < kCandidates; ++i) {
-    const double Th = lo + (hi - lo) * i / (kCandidates - 1);
+  return leastCostEnd(lo, hi, Th_nom, ex_nom, kTie, [&](double Th) {
     stepLaw(m, d, hl, Th - elapsed);
     evaluated = Th;
-    const double ex = excess(cfg, d.st.step_raw, k.mir);
-    if (ex < best_ex - kTie || (ex <= best_ex + kTie && std::abs(Th - Th_nom) < std::abs(best - Th_nom))) {
-      best = Th;
-      best_ex = ex;
-    }
-  }
-  return best;
+    return excess(cfg, d.st.step_raw, k.mir);
+  });
 }
 
 // The phase rate that brings τ to the expected touchdown phase at the chosen end Th. Called
