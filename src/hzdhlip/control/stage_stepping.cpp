@@ -45,11 +45,17 @@ void stepLaw(const ControllerModel& m, ControllerData& d, const Hlip& hl, double
   }
 }
 
+// The lateral step ℓ_y within its bounds: the foot lands on its own side,
+// mir · ℓ_y ∈ [−y_max, −y_min] (mir = 1 in left stance).
+double boundedLateral(const ControllerConfig& cfg, double l, double mir) {
+  return mir * std::clamp(mir * l, -cfg.step_y_max, -cfg.step_y_min);
+}
+
 // How far the lateral step ℓ_y lies outside its bounds, either of them [m]. (The sagittal
 // bound is not counted: with it, sagittal pushes fell more often; with the outer lateral
 // bound alone, 12 N s lateral pushes did: docs/controller.md, "Step timing".)
 double excess(const ControllerConfig& cfg, const Eigen::Vector2d& l, double mir) {
-  return std::abs(mir * l.y() - std::clamp(mir * l.y(), -cfg.step_y_max, -cfg.step_y_min));
+  return std::abs(l.y() - boundedLateral(cfg, l.y(), mir));
 }
 
 // The distance of the state z = (p, v) from (p*, v*) in velocity units, squared:
@@ -144,7 +150,7 @@ void capturePlan(const ControllerModel& m, ControllerData& d, const Hlip& hl, co
   ControllerStatus& st = d.st;
   const ControllerData::Tick& k = d.tick;
   const double zp = st.pre_impact_p.y(), zv = st.pre_impact_v.y();
-  const auto bounded = [&](double l) { return k.mir * std::clamp(k.mir * l, -cfg.step_y_max, -cfg.step_y_min); };
+  const auto bounded = [&](double l) { return boundedLateral(cfg, l, k.mir); };
   const double l_db = bounded(st.step_raw.y());
   const double e_db = orbitError(hl, hl.flow(zp - l_db, zv, Th_nom), next.p, next.v);
   if (e_db <= gate * gate) return;
@@ -231,7 +237,7 @@ void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState
   st.step.x() = std::clamp(st.step.x(), -cfg.step_x_max, cfg.step_x_max);
   // The swing foot lands on its own side: y·mir ∈ [−max, −min] in left stance (mir = 1).
   const double y_free = st.step.y();
-  st.step.y() = k.mir * std::clamp(k.mir * st.step.y(), -cfg.step_y_max, -cfg.step_y_min);
+  st.step.y() = boundedLateral(cfg, st.step.y(), k.mir);
   if (k.tau < 1.0) d.saturated = std::abs(st.step.y() - y_free) > 1e-3;
   if (cfg.step_reach > 0) boundByReach(m, d);
 }
