@@ -68,5 +68,18 @@ TEST(ControlSwingFoot, RateMatchesFiniteDifferences) {
   }
 }
 
+// dp/dℓ (the reference's rate when the step moves) against finite differences in the step.
+TEST(ControlSwingFoot, StepDerivativeMatchesFiniteDifferences) {
+  const double h = 1e-6;
+  for (double tau : {0.0, 0.1, 0.5, 0.9, 1.0}) {
+    const auto fx = [&](double l) { return swingXReference(kBxCurved, tau, -0.05, l).p; };
+    const auto fy = [&](double l) { return swingYReference(kByCurved, tau, -0.14, l).p; };
+    EXPECT_NEAR(swingXReference(kBxCurved, tau, -0.05, 0.12).dp_dstep, (fx(0.12 + h) - fx(0.12 - h)) / (2 * h), 1e-8);
+    EXPECT_NEAR(swingYReference(kByCurved, tau, -0.14, -0.18).dp_dstep, (fy(-0.18 + h) - fy(-0.18 - h)) / (2 * h),
+                1e-8);
+  }
+  EXPECT_EQ(swingYReference(kByCurved, 0.0, -0.14, -0.18).dp_dstep, 0.0);  // the foot starts where it is
+}
+
 }  // namespace
 }  // namespace hzdhlip::control

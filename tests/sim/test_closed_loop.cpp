@@ -198,15 +198,15 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
   EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
 }
 
-// The capture plan (stepping.capture): three 6 N s lateral pushes toward the stance side (the
-// first step is held at stepping.y_min; phases of data/sweeps/push_lateral_choose.yaml). With
-// the defaults each is recovered within 3, 3 and 4 steps (measured 3, 3, 4); with
-// `stepping: {capture: 0}` the two-step deadbeat takes 4, 4 and 6.
+// The capture plan (stepping.capture): three 6 N s lateral pushes (phases of
+// data/sweeps/push_lateral_choose.yaml). With the defaults each is recovered within 3, 3 and 4
+// steps (measured 3, 3, 4); with `stepping: {capture: 0}` the two-step deadbeat takes 4, 4
+// and 5.
 TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
   const struct {
     double fy, t;
     int with, without;  // at most / more than this many recovery steps
-  } cases[3] = {{-60, 5.283, 3, 3}, {60, 5.094, 3, 3}, {-60, 5.132, 4, 4}};
+  } cases[3] = {{60, 5.094, 3, 3}, {-60, 5.32, 3, 3}, {-60, 5.245, 4, 4}};
   for (const auto& c : cases) {
     for (const bool capture : {true, false}) {
       Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
@@ -229,6 +229,24 @@ TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
       }
     }
   }
+}
+
+// The swing foot's lateral rate target carries the rate of the lateral step (docs/controller.md
+// step 8): -60 N at t = 5.038 s (a phase of data/sweeps/push_lateral.yaml) moves ℓ_y by about
+// 0.2 m within the step (-0.16 to -0.36 m). With it the push is recovered within 4 steps (measured 4); when the
+// rate target omitted it the swing foot lagged its reference by up to 3.4 cm (1.5 cm with it),
+// the torso yawed to 0.31 rad (0.23) and the recovery took 8 steps.
+TEST(SimClosedLoop, SwingRateFollowingTheLateralStepRecoversWithinFourSteps) {
+  Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  sc.pushes[0].t = 5.038;
+  sc.pushes[0].force = Eigen::Vector3d(0, -60, 0);
+  const SimResult r = simulate(setup(), sc);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  testing::expectPushReachedTheRobot(r.pushes[0], sc, "push -60 N at 5.038 s");
+  EXPECT_TRUE(r.pushes[0].recovered);
+  EXPECT_LE(r.pushes[0].recovery_steps, 4);
 }
 
 }  // namespace

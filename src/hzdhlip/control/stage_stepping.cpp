@@ -19,6 +19,7 @@
 //             after τ = 1)
 //   bounds    |ℓ_x| ≤ x_max,  the foot lands on its own side: ±ℓ_y ∈ [y_min, y_max],
 //             and ℓ_x within the swing leg's reach of its hip at touchdown (boundByReach).
+// The lateral step's rate ℓ̇_y (its change over the tick) goes to the swing reference's rate.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -224,7 +225,9 @@ void boundByReach(const ControllerModel& m, ControllerData& d) {
 void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState& s) {
   const ControllerConfig& cfg = m.cfg;
   ControllerStatus& st = d.st;
-  const ControllerData::Tick& k = d.tick;
+  ControllerData::Tick& k = d.tick;
+  const bool fresh = d.new_step;
+  const double before_y = st.step.y();
   regulate(m, d, s);
   // Low-pass filter (restarted at each step) and bounds.
   const double alpha = cfg.step_filter_time > 0 ? k.dt / (cfg.step_filter_time + k.dt) : 1.0;
@@ -240,6 +243,9 @@ void stageStepping(const ControllerModel& m, ControllerData& d, const RobotState
   st.step.y() = boundedLateral(cfg, st.step.y(), k.mir);
   if (k.tau < 1.0) d.saturated = std::abs(st.step.y() - y_free) > 1e-3;
   if (cfg.step_reach > 0) boundByReach(m, d);
+  // The lateral step's rate ℓ̇_y, for the swing reference's rate (0 as a step starts, where
+  // the step jumps to the new one). The sagittal one is not used: docs/controller.md step 8.
+  k.step_rate_y = fresh || k.dt <= 0 ? 0.0 : (st.step.y() - before_y) / k.dt;
 }
 
 }  // namespace hzdhlip::control

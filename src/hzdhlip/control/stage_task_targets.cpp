@@ -1,7 +1,7 @@
 // Controller stage: the IK's task targets and rates (ik.hpp), world frame:
 //   stance foot   pinned where it is (rate 0)
 //   swing foot    p_st + R(ψ_h) (p_x, p_y) and p_st,z + swing height (stage_swing_foot.cpp);
-//                 its rate R ṗ + ψ̇_cmd ẑ × R p
+//                 its rate R ṗ + ψ̇_cmd ẑ × R p, ṗ = ∂p/∂τ τ̇ (+ ∂p_y/∂ℓ_y ℓ̇_y laterally)
 //   COM           x, y where they are (not commanded: underactuated); z = p_st,z + com_z(τ),
 //                 plus the height transition's fade (stage_touchdown.cpp)
 //   torso         roll, pitch, yaw = ψ_h + yaw(τ) (lateral angles mirrored in right stance)
@@ -38,7 +38,10 @@ void taskRates(ControllerData& d) {
   IkRates& rt = d.rates[k.side];
   rt.stance_foot.setZero();
   const Eigen::Vector2d rel(k.sx.p, k.sy.p);
-  const Eigen::Vector2d rel_d(k.sx.dp_dtau * k.txy_rate / T, k.sy.dp_dtau * k.txy_rate / T);
+  // The lateral rate also carries the step's own rate (∂p_y/∂ℓ_y · ℓ̇_y): after a push ℓ_y moves
+  // by tenths of a metre within the step, and a rate target without it brakes the foot.
+  const Eigen::Vector2d rel_d(k.sx.dp_dtau * k.txy_rate / T,
+                              k.sy.dp_dtau * k.txy_rate / T + k.sy.dp_dstep * k.step_rate_y);
   rt.swing_foot.head<2>() = k.R * rel_d + k.cmd.yaw_rate * Eigen::Vector2d(-(k.R * rel).y(), (k.R * rel).x());
   rt.swing_foot.z() = k.sz_d + k.sw_fade.rate;
   rt.com.head<2>() = k.com_v.head<2>();

@@ -34,7 +34,7 @@ SwingRef swingXReference(const std::vector<double>& bx, double tau, double p_sta
   // g(τ) = [1 − b̄] b(0) + b̄ ℓ;  p = (1 − τ) p⁰ + τ g;  p' = −p⁰ + g + τ g'.
   const double g = (1 - n.value) * b0 + n.value * step_x;
   const double dg = n.dtau * (step_x - b0);
-  return {(1 - tau) * p_start + tau * g, -p_start + g + tau * dg};
+  return {(1 - tau) * p_start + tau * g, -p_start + g + tau * dg, tau * n.value};
 }
 
 SwingRef swingYReference(const std::vector<double>& by, double tau, double p_start, double step_y) {
@@ -42,7 +42,7 @@ SwingRef swingYReference(const std::vector<double>& by, double tau, double p_sta
   const Profile n = normalisedSwingY(by, tau);
   const double g = n.value * step_y;
   const double dg = n.dtau * step_y;
-  return {(1 - tau) * p_start + tau * g, -p_start + g + tau * dg};
+  return {(1 - tau) * p_start + tau * g, -p_start + g + tau * dg, tau * n.value};
 }
 
 }  // namespace hzdhlip::control

@@ -32,10 +32,12 @@ struct Profile {
 Profile normalisedSwingX(const std::vector<double>& bx, double tau);
 Profile normalisedSwingY(const std::vector<double>& by, double tau);
 
-// p(τ) and dp/dτ (divide by T_S for a rate per second). τ is clamped to [0, 1].
+// p(τ), dp/dτ (divide by T_S for a rate per second) and dp/dℓ (times the step's rate ℓ̇: the
+// reference also moves when the step does). τ is clamped to [0, 1].
 struct SwingRef {
   double p = 0;
   double dp_dtau = 0;
+  double dp_dstep = 0;
 };
 SwingRef swingXReference(const std::vector<double>& bx, double tau, double p_start, double step_x);
 SwingRef swingYReference(const std::vector<double>& by, double tau, double p_start, double step_y);
