@@ -13,7 +13,7 @@
 //     mocap_noise: 5e-4             # [m]
 //     mocap_latency: 0.01           # [s]
 //     encoder_noise: 2e-4           # [rad]
-//     joint_velocity_cutoff: 500    # joint-velocity filter [Hz]
+//     joint_velocity_cutoff: 1000   # joint-velocity filter [Hz]
 //     imu_dropouts: [[5.0, 5.2]]    # windows [t0, t1) without samples
 //     mocap_dropouts: [[8.0, 8.5]]
 #pragma once

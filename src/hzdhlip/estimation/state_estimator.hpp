@@ -32,8 +32,9 @@ struct SensorSpec {
   double encoder_noise = 2e-4;           // joint angle std [rad]
   // Joint velocities: low-pass filtered encoder differences with this cut-off [Hz]. Lower
   // cut-offs lag, and the lag destabilises stiff joint PD (60 Hz: vx RMSE 0.08 instead of
-  // 0.009 at 0.5 m/s).
-  double joint_velocity_cutoff = 500;
+  // 0.009 at 0.5 m/s) and costs push recovery (500 Hz: docs/results.md, "The joint-velocity
+  // filter").
+  double joint_velocity_cutoff = 1000;
   // Windows [t_start, t_end) in which a sensor delivers nothing.
   std::vector<std::array<double, 2>> imu_dropouts, mocap_dropouts;
 };
@@ -88,7 +89,7 @@ class StateEstimator {
  public:
   // `model` must have a free-floating base. Velocity of the joints: a first-order low-pass
   // filtered difference of the encoder angles with cut-off `joint_velocity_cutoff` [Hz].
-  StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff = 500.0);
+  StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff = 1000.0);
   void reset(double t, const Eigen::VectorXd& q);
   void imu(const ImuSample& s);
   void mocap(const MocapSample& s);
