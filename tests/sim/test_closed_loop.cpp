@@ -198,8 +198,8 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
   EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
 }
 
-// The capture plan (stepping.capture): three 6 N s lateral pushes (phases of
-// data/sweeps/push_lateral_choose.yaml). With the defaults each is recovered within 3, 3 and 4
+// The capture plan (stepping.capture): three 6 N s lateral pushes, cells of
+// data/sweeps/push_lateral_choose.yaml where the plan changes the recovery. With the defaults each is recovered within 3, 3 and 4
 // steps (measured 3, 3, 4); with `stepping: {capture: 0}` the two-step deadbeat takes 4, 4
 // and 5.
 TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
@@ -233,9 +233,9 @@ TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
 
 // The swing foot's lateral rate target carries the rate of the lateral step (docs/controller.md
 // step 8): -60 N at t = 5.038 s (a phase of data/sweeps/push_lateral.yaml) moves ℓ_y by about
-// 0.2 m within the step (-0.16 to -0.36 m). With it the push is recovered within 4 steps (measured 4); when the
-// rate target omitted it the swing foot lagged its reference by up to 3.4 cm (1.5 cm with it),
-// the torso yawed to 0.31 rad (0.23) and the recovery took 8 steps.
+// 0.2 m within the step (-0.16 to -0.36 m). With it the push is recovered within 4 steps
+// (measured 4); when the rate target omitted it the swing foot lagged its reference by up to
+// 3.4 cm (1.5 cm with it), the torso yawed to 0.31 rad (0.23) and the recovery took 8 steps.
 TEST(SimClosedLoop, SwingRateFollowingTheLateralStepRecoversWithinFourSteps) {
   Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
   ASSERT_EQ(sc.pushes.size(), 1u);

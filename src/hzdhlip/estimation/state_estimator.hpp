@@ -89,7 +89,7 @@ class StateEstimator {
  public:
   // `model` must have a free-floating base. Velocity of the joints: a first-order low-pass
   // filtered difference of the encoder angles with cut-off `joint_velocity_cutoff` [Hz].
-  StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff = 1000.0);
+  StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff = SensorSpec{}.joint_velocity_cutoff);
   void reset(double t, const Eigen::VectorXd& q);
   void imu(const ImuSample& s);
   void mocap(const MocapSample& s);
