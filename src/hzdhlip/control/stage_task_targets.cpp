@@ -3,16 +3,35 @@
 //   swing foot    p_st + R(ψ_h) (p_x, p_y) and p_st,z + swing height (stage_swing_foot.cpp);
 //                 its rate R ṗ + ψ̇_cmd ẑ × R p, ṗ = ∂p/∂τ τ̇ (+ ∂p_y/∂ℓ_y ℓ̇_y laterally)
 //   COM           x, y where they are (not commanded: underactuated); z = p_st,z + com_z(τ),
-//                 plus the height transition's fade (stage_touchdown.cpp)
+//                 plus the height transition's fade (stage_touchdown.cpp); in a step down
+//                 (τ > 1, the swing foot still descending) lowered by what the swing foot's
+//                 target lies below the swing leg's reach from its hip (comDrop)
 //   torso         roll, pitch, yaw = ψ_h + yaw(τ) (lateral angles mirrored in right stance)
 //   joint tasks   the gait's joint outputs (mirrored in right stance); the hip yaws turn:
 //                 the stance leg keeps its world yaw from touchdown, the swing leg
 //                 pre-rotates by half a step's turn; the arms swing against the torso's
 //                 yaw error (yaw.arm_gain).
+#include <algorithm>
+#include <cmath>
+
 #include "hzdhlip/control/controller_stages.hpp"
 
 namespace hzdhlip::control {
 namespace {
+
+// Step down: once the swing foot descends past τ = 1 (it has not found the ground), the body
+// comes down with it where the swing leg could not otherwise reach. The COM target is lowered
+// by what the foot's target lies below the reach (stepping.reach × the leg's length) of its
+// hip, the hip taken at the COM's target height; 0 while the foot is within reach.
+double comDrop(const ControllerModel& m, const ControllerData& d, const IkTargets& tg) {
+  const ControllerData::Tick& k = d.tick;
+  if (k.tau <= 1.0 || m.cfg.step_reach <= 0) return 0.0;
+  const double r = m.cfg.step_reach * m.leg_length[1 - k.side];
+  const Eigen::Vector2d dxy = tg.swing_foot.head<2>() - k.hip_sw.head<2>();
+  const double reach_z = std::sqrt(std::max(0.0, r * r - dxy.squaredNorm()));
+  const double hip_z = k.hip_sw.z() + (tg.com.z() - k.com.z());
+  return std::max(0.0, hip_z - tg.swing_foot.z() - reach_z);
+}
 
 void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState& s) {
   ControllerData::Tick& k = d.tick;
@@ -25,6 +44,8 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
   // Height transition: the COM height moves from the last stance level to the new one.
   k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.Tp) : Fade{0, 0};
   tg.com.z() += k.com_fade.value;
+  k.com_drop = comDrop(m, d, tg);
+  tg.com.z() -= k.com_drop;
   d.com_z_ref = tg.com.z();
   d.have_com_z_ref = true;
   k.yaw_meas = s.q[m.base + 5];
@@ -45,7 +66,8 @@ void taskRates(ControllerData& d) {
   rt.swing_foot.head<2>() = k.R * rel_d + k.cmd.yaw_rate * Eigen::Vector2d(-(k.R * rel).y(), (k.R * rel).x());
   rt.swing_foot.z() = k.sz_d + k.sw_fade.rate;
   rt.com.head<2>() = k.com_v.head<2>();
-  rt.com.z() = d.outDot(kComZ, k.tc) / T + k.com_fade.rate;
+  // (While lowered for a step down, the COM target descends with the swing foot's.)
+  rt.com.z() = d.outDot(kComZ, k.tc) / T + k.com_fade.rate + (k.com_drop > 0 ? k.sz_d : 0.0);
   rt.torso_rpy = {k.mir * d.outDot(kRoll, k.tc) / T, d.outDot(kPitch, k.tc) / T,
                   k.cmd.yaw_rate + k.mir * d.outDot(kYaw, k.tc) / T};
 }
