@@ -259,6 +259,41 @@ TEST(ControlController, AStepDownIsFoundByDescendingUntilContact) {
   EXPECT_EQ(c.status().steps, 1) << "the switch comes on: touchdown";
 }
 
+// A step down beyond the swing leg's reach: standing, the right foot's switch off for good, so
+// that past τ = 1 its target descends at swing.descent_speed. The COM target is not lowered
+// up to τ = 1, nor while the target is within the leg's reach; from the tick it first is
+// lowered on, with the hip and the foot's horizontal target still, it comes down at the
+// descent speed (1 % over 20 ms), and the stance knee's target bends further with it.
+TEST(ControlController, StepDownBeyondTheLegsReachLowersTheBody) {
+  const auto& a = adam();
+  const ControllerConfig cfg = defaultControllerConfig();
+  const double T = a.lib.gaits.front().period;
+  Eigen::VectorXd tau(a.model.nu);
+  Controller c(a.model, a.robot, a.lib, cfg);
+  RobotState s = standingState();
+  c.reset(s);
+  s.contact[1] = false;
+  const int knee = a.model.coordinate("left_knee_pitch");  // the stance knee (left stance)
+  double t_first = -1, drop_first = 0, knee_first = 0;
+  for (int k = 1; k <= static_cast<int>(3 * T * 1000); ++k) {
+    s.t = 0.001 * k;
+    c.update(s, {}, tau);
+    const double drop = c.status().com_drop;
+    if (s.t <= T) {
+      ASSERT_EQ(drop, 0.0) << "not before tau = 1, at t = " << s.t;
+    } else if (drop > 0 && t_first < 0) {
+      t_first = s.t;
+      drop_first = drop;
+      knee_first = c.targetPositions()[knee];
+    } else if (t_first > 0 && s.t >= t_first + 0.02 - 1e-9) {
+      EXPECT_NEAR((drop - drop_first) / (s.t - t_first), cfg.swing_z_descent_speed, 0.01 * cfg.swing_z_descent_speed);
+      EXPECT_GT(c.targetPositions()[knee], knee_first + 0.01) << "the stance knee bends further";
+      break;
+    }
+  }
+  ASSERT_GT(t_first, T) << "the foot's target went beyond the leg's reach within 3 T";
+}
+
 // Height transition: a touchdown on a foot 2 cm higher than the last stance foot. Without it
 // the swing and COM height references jump at τ = 0 (they are relative to the new stance
 // foot); with it they start where they were and the jump fades out by smoothstep over

@@ -131,23 +131,6 @@ TEST(SimRobustness, BundledRoughTerrainWalkedWithTheDefaults) {
   EXPECT_GT(r.est_position_rms, 0.0) << "the estimator was in the loop";
 }
 
-// A step down beyond the swing leg's reach (stage_task_targets.cpp, comDrop): on the bundled
-// pile at one of the seeds the defaults are chosen on (131), the swing foot meets no mat at
-// its step's end near x = 2.1 m (t = 10.9 s) and keeps descending while the ground lies
-// 3.6 cm below the stance foot, further than the straight leg reaches from a hip held at
-// the gait's COM height. Without the body lowered the foot hung above the floor until the
-// robot fell over it (t = 11.2 s, τ = 2.2); with it the foot lands and the robot walks on
-// (measured: torso at x = 4.5 m at t = 22 s; it crosses the far edge, 5.6 m, later).
-TEST(SimRobustness, StepDownBeyondTheLegsReachFoundByLoweringTheBody) {
-  YAML::Node y = YAML::LoadFile((dataDir() / "scenarios" / "rough_terrain.yaml").string());
-  y["seed"] = 131;
-  y["duration"] = 22.0;
-  const SimResult r = simulate(setup(), parseScenario(YAML::Dump(y), "rough_131"));
-  EXPECT_FALSE(r.fell) << r.fall_reason;
-  EXPECT_GT(r.final_position.x(), 3.0) << "beyond the step down at x = 2.1 m";
-  EXPECT_LT(std::abs(r.final_position.y()), 0.8);
-}
-
 // Sensor dropouts in the closed loop: walking at 0.3 m/s on the Kalman estimate, motion capture
 // lost for 1 s (t = 5 .. 6 s) and the IMU for 50 ms (t = 7 s). The robot walks on as
 // commanded (forward RMS error below the 0.05 m/s), the dropout shows in the

@@ -45,6 +45,7 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
   k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.Tp) : Fade{0, 0};
   tg.com.z() += k.com_fade.value;
   k.com_drop = comDrop(m, d, tg);
+  d.st.com_drop = k.com_drop;
   tg.com.z() -= k.com_drop;
   d.com_z_ref = tg.com.z();
   d.have_com_z_ref = true;

@@ -57,8 +57,8 @@ const Schema<SensorSpec>& sensorSchema() {
     c.number("mocap_noise", &SensorSpec::mocap_noise, Range::between(0, 1, kWhyNoise), "m", "motion-capture position std");
     c.number("mocap_latency", &SensorSpec::mocap_latency, Range::between(0, 1, kWhyLatency), "s", "motion-capture delay");
     c.number("encoder_noise", &SensorSpec::encoder_noise, Range::between(0, 1, kWhyNoise), "rad", "joint angle std");
-    c.number("joint_velocity_cutoff", &SensorSpec::joint_velocity_cutoff, Range::above(0, 10000, kWhyRate), "Hz",
-             "cut-off of the joint-velocity low-pass (encoder differences)");
+    c.number("joint_acceleration_noise", &SensorSpec::joint_acceleration_noise, Range::above(0), "rad²/s³",
+             "the joint filter's acceleration noise (spectral density): larger follows faster, filters less");
     c.custom("imu_dropouts", "list", "windows [t0, t1], t0 <= t1", "s", "windows [t0, t1) without IMU samples",
              windows(&SensorSpec::imu_dropouts));
     c.custom("mocap_dropouts", "list", "windows [t0, t1], t0 <= t1", "s", "windows [t0, t1) without motion capture",
@@ -73,6 +73,8 @@ SensorSpec parseSensorSpec(const YAML::Node& node, const std::string& where) {
   sensorSchema().read(node, s, Where{where, "sensors"});
   return s;
 }
+
+JointFilterNoise jointNoiseFor(const SensorSpec& spec) { return {spec.encoder_noise, spec.joint_acceleration_noise}; }
 
 EskfNoise noiseFor(const SensorSpec& spec) {
   EskfNoise n;

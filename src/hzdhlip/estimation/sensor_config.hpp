@@ -13,7 +13,7 @@
 //     mocap_noise: 5e-4             # [m]
 //     mocap_latency: 0.01           # [s]
 //     encoder_noise: 2e-4           # [rad]
-//     joint_velocity_cutoff: 1000   # joint-velocity filter [Hz]
+//     joint_acceleration_noise: 500 # joint filter [rad^2/s^3]
 //     imu_dropouts: [[5.0, 5.2]]    # windows [t0, t1) without samples
 //     mocap_dropouts: [[8.0, 8.5]]
 #pragma once
@@ -34,5 +34,7 @@ const Schema<SensorSpec>& sensorSchema();
 
 // Filter noise matched to the sensors (the filter knows the sensors' data sheet).
 EskfNoise noiseFor(const SensorSpec& spec);
+// The joint filter's noise: the encoders' std and the spec's joint acceleration noise.
+JointFilterNoise jointNoiseFor(const SensorSpec& spec);
 
 }  // namespace hzdhlip::est

@@ -12,7 +12,7 @@ namespace hzdhlip::est {
 
 SimulatedEstimation::SimulatedEstimation(const dyn::Model& model, const mjModel* m, int torso_body,
                                          const SensorSpec& spec, unsigned seed)
-    : model_(model), torso_(torso_body), sensors_(spec, model.n, seed), estimator_(model, noiseFor(spec), spec.joint_velocity_cutoff),
+    : model_(model), torso_(torso_body), sensors_(spec, model.n, seed), estimator_(model, noiseFor(spec), jointNoiseFor(spec)),
       q_true_(model.n), qd_true_(model.n) {
   (void)m;
   if (model.base >= 0) base_dof_ = model.baseJoint().dof_adr;

@@ -52,9 +52,8 @@ void SensorSimulator::step(double t, const TorsoTruth& truth, const Eigen::Vecto
   for (int i = 0; i < enc_.size(); ++i) enc_[i] = q_true[i] + spec_.encoder_noise * normal_(rng_);
 }
 
-StateEstimator::StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff)
-    : model_(model), eskf_(noise, model.gravity), cutoff_(joint_velocity_cutoff),
-      q_joint_(Eigen::VectorXd::Zero(model.n)), qd_joint_(Eigen::VectorXd::Zero(model.n)) {
+StateEstimator::StateEstimator(const dyn::Model& model, const EskfNoise& noise, const JointFilterNoise& joint_noise)
+    : model_(model), eskf_(noise, model.gravity), joints_(model.n, model.baseQ(), 6, joint_noise) {
   base_ = model.baseQ();
   if (base_ < 0) throw InputError("estimator: the model has no free-floating base; use 'estimator: truth'");
 }
@@ -68,9 +67,7 @@ Eigen::Matrix3d rpyToRot(double r, double p, double y) {
 
 void StateEstimator::reset(double t, const Eigen::VectorXd& q) {
   eskf_.reset(t, q.segment<3>(base_), rpyToRot(q[base_ + 3], q[base_ + 4], q[base_ + 5]));
-  q_joint_ = q;
-  qd_joint_.setZero();
-  t_enc_ = t;
+  joints_.reset(t, q);
 }
 
 void StateEstimator::imu(const ImuSample& s) {
@@ -80,23 +77,11 @@ void StateEstimator::imu(const ImuSample& s) {
 
 void StateEstimator::mocap(const MocapSample& s) { eskf_.correctPosition(s.t_measured, s.p); }
 
-void StateEstimator::encoders(double t, const Eigen::VectorXd& q_measured) {
-  const double dt = t - t_enc_;
-  if (dt <= 0) return;
-  // First-order low-pass on the difference quotient: alpha = dt / (dt + 1 / (2 pi fc)).
-  const double alpha = dt / (dt + 1.0 / (2.0 * M_PI * cutoff_));
-  for (int i = 0; i < model_.n; ++i) {
-    if (i >= base_ && i < base_ + 6) continue;
-    const double raw = (q_measured[i] - q_joint_[i]) / dt;
-    qd_joint_[i] += alpha * (raw - qd_joint_[i]);
-    q_joint_[i] = q_measured[i];
-  }
-  t_enc_ = t;
-}
+void StateEstimator::encoders(double t, const Eigen::VectorXd& q_measured) { joints_.update(t, q_measured); }
 
 void StateEstimator::state(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
-  q = q_joint_;
-  qd = qd_joint_;
+  q = joints_.angles();
+  qd = joints_.velocities();
   const Eigen::Matrix3d& R = eskf_.orientation();
   const double roll = std::atan2(R(2, 1), R(2, 2));
   const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));

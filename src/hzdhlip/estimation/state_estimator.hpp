@@ -14,6 +14,7 @@
 
 #include "hzdhlip/dynamics/model.hpp"
 #include "hzdhlip/estimation/eskf.hpp"
+#include "hzdhlip/estimation/joint_filter.hpp"
 
 namespace hzdhlip::est {
 
@@ -30,11 +31,12 @@ struct SensorSpec {
   double mocap_noise = 5e-4;             // position std [m]
   double mocap_latency = 0.01;           // [s]
   double encoder_noise = 2e-4;           // joint angle std [rad]
-  // Joint velocities: low-pass filtered encoder differences with this cut-off [Hz]. Lower
-  // cut-offs lag, and the lag destabilises stiff joint PD (60 Hz: vx RMSE 0.08 instead of
-  // 0.009 at 0.5 m/s) and costs push recovery (500 Hz: docs/results.md, "The joint-velocity
-  // filter").
-  double joint_velocity_cutoff = 1000;
+  // Joint angles and velocities: a Kalman filter per joint on the encoder angles
+  // (joint_filter.hpp), its model's acceleration noise of this spectral density [rad²/s³].
+  // Larger follows faster and filters less. A low-pass on encoder differences instead lagged
+  // or let the noise through: at 60 Hz the stiff joint PD went unstable, at 500 and 1000 Hz
+  // it cost pushes and rough-ground crossings (docs/results.md, "The joint-state filter").
+  double joint_acceleration_noise = 500;
   // Windows [t_start, t_end) in which a sensor delivers nothing.
   std::vector<std::array<double, 2>> imu_dropouts, mocap_dropouts;
 };
@@ -87,9 +89,9 @@ class SensorSimulator {
 // Fuses the sensors into (q, qd) for the controller.
 class StateEstimator {
  public:
-  // `model` must have a free-floating base. Velocity of the joints: a first-order low-pass
-  // filtered difference of the encoder angles with cut-off `joint_velocity_cutoff` [Hz].
-  StateEstimator(const dyn::Model& model, const EskfNoise& noise, double joint_velocity_cutoff = SensorSpec{}.joint_velocity_cutoff);
+  // `model` must have a free-floating base. The torso from the ESKF (`noise`), the joints
+  // from their encoders by the JointFilter (`joint_noise`).
+  StateEstimator(const dyn::Model& model, const EskfNoise& noise, const JointFilterNoise& joint_noise = {});
   void reset(double t, const Eigen::VectorXd& q);
   void imu(const ImuSample& s);
   void mocap(const MocapSample& s);
@@ -102,9 +104,7 @@ class StateEstimator {
   const dyn::Model& model_;
   int base_ = 0;
   Eskf eskf_;
-  double cutoff_;
-  double t_enc_ = 0;
-  Eigen::VectorXd q_joint_, qd_joint_;
+  JointFilter joints_;
 };
 
 }  // namespace hzdhlip::est
