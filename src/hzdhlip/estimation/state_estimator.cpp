@@ -53,7 +53,7 @@ void SensorSimulator::step(double t, const TorsoTruth& truth, const Eigen::Vecto
 }
 
 StateEstimator::StateEstimator(const dyn::Model& model, const EskfNoise& noise, const JointFilterNoise& joint_noise)
-    : model_(model), eskf_(noise, model.gravity), joints_(model.n, model.baseQ(), 6, joint_noise) {
+    : eskf_(noise, model.gravity), joints_(model.n, model.baseQ(), 6, joint_noise) {
   base_ = model.baseQ();
   if (base_ < 0) throw InputError("estimator: the model has no free-floating base; use 'estimator: truth'");
 }

@@ -101,7 +101,6 @@ class StateEstimator {
   const Eskf& filter() const { return eskf_; }
 
  private:
-  const dyn::Model& model_;
   int base_ = 0;
   Eskf eskf_;
   JointFilter joints_;
