@@ -71,6 +71,15 @@ RobotState standingState(double vx = 0.0) {
   return s;
 }
 
+// `c` reset standing; the state to feed it, with the right foot's switch off (the swing foot
+// of the first, left stance does not land).
+RobotState resetWithSwingFootInTheAir(Controller& c) {
+  RobotState s = standingState();
+  c.reset(s);
+  s.contact[1] = false;
+  return s;
+}
+
 TEST(ControlIk, SolveThenMujocoForwardKinematicsReproducesTheTargets) {
   const auto& a = adam();
   std::vector<int> joint_tasks = {a.model.coordinate("left_hip_yaw"), a.model.coordinate("right_hip_yaw"),
@@ -238,9 +247,7 @@ TEST(ControlController, AStepDownIsFoundByDescendingUntilContact) {
   const double T = a.lib.gaits.front().period;
   Eigen::VectorXd tau(a.model.nu);
   Controller c(a.model, a.robot, a.lib, cfg);
-  RobotState s = standingState();
-  c.reset(s);
-  s.contact[1] = false;  // the swing foot (right, in the first left stance) does not land
+  RobotState s = resetWithSwingFootInTheAir(c);
   double z_at_1 = std::nan(""), z_last = 0;
   const int ticks = static_cast<int>(1.6 * T * 1000);
   for (int k = 1; k <= ticks; ++k) {
@@ -270,9 +277,7 @@ TEST(ControlController, StepDownBeyondTheLegsReachLowersTheBody) {
   const double T = a.lib.gaits.front().period;
   Eigen::VectorXd tau(a.model.nu);
   Controller c(a.model, a.robot, a.lib, cfg);
-  RobotState s = standingState();
-  c.reset(s);
-  s.contact[1] = false;
+  RobotState s = resetWithSwingFootInTheAir(c);
   const int knee = a.model.coordinate("left_knee_pitch");  // the stance knee (left stance)
   double t_first = -1, drop_first = 0, knee_first = 0;
   for (int k = 1; k <= static_cast<int>(3 * T * 1000); ++k) {

@@ -199,9 +199,9 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
 }
 
 // The capture plan (stepping.capture): three 6 N s lateral pushes, cells of
-// data/sweeps/push_lateral_choose.yaml where the plan changes the recovery. With the defaults each is recovered within 3, 3 and 4
-// steps (measured 3, 3, 4); with `stepping: {capture: 0}` the two-step deadbeat takes 4, 4
-// and 5.
+// data/sweeps/push_lateral_choose.yaml where the plan changes the recovery. With the defaults
+// each is recovered within 3, 3 and 4 steps (measured 3, 3, 4); with `stepping: {capture: 0}`
+// the two-step deadbeat takes 4, 4 and 5.
 TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
   const struct {
     double fy, t;

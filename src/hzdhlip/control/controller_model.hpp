@@ -134,7 +134,6 @@ struct ControllerData {
     double mir = 1;              // sign of lateral quantities in this stance
     Eigen::Matrix2d R = Eigen::Matrix2d::Identity();  // heading frame → world (x, y)
     double step_rate_y = 0;      // ℓ̇_y this tick [m/s] (the swing reference's rate)
-    double com_drop = 0;         // the COM target lowered for a step down beyond the leg's reach [m]
     double xy_end = 1, txy = 0, txy_rate = 0;         // the horizontal swing's phase
     SwingRef sx, sy;             // swing x/y reference, heading frame rel. the stance foot
     double sz = 0, sz_d = 0;     // swing height reference and rate

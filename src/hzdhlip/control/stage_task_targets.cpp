@@ -44,9 +44,8 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
   // Height transition: the COM height moves from the last stance level to the new one.
   k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.Tp) : Fade{0, 0};
   tg.com.z() += k.com_fade.value;
-  k.com_drop = comDrop(m, d, tg);
-  d.st.com_drop = k.com_drop;
-  tg.com.z() -= k.com_drop;
+  d.st.com_drop = comDrop(m, d, tg);
+  tg.com.z() -= d.st.com_drop;
   d.com_z_ref = tg.com.z();
   d.have_com_z_ref = true;
   k.yaw_meas = s.q[m.base + 5];
@@ -68,7 +67,7 @@ void taskRates(ControllerData& d) {
   rt.swing_foot.z() = k.sz_d + k.sw_fade.rate;
   rt.com.head<2>() = k.com_v.head<2>();
   // (While lowered for a step down, the COM target descends with the swing foot's.)
-  rt.com.z() = d.outDot(kComZ, k.tc) / T + k.com_fade.rate + (k.com_drop > 0 ? k.sz_d : 0.0);
+  rt.com.z() = d.outDot(kComZ, k.tc) / T + k.com_fade.rate + (d.st.com_drop > 0 ? k.sz_d : 0.0);
   rt.torso_rpy = {k.mir * d.outDot(kRoll, k.tc) / T, d.outDot(kPitch, k.tc) / T,
                   k.cmd.yaw_rate + k.mir * d.outDot(kYaw, k.tc) / T};
 }

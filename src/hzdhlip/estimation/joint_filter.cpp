@@ -8,8 +8,8 @@ namespace hzdhlip::est {
 
 JointFilter::JointFilter(int n, int skip_begin, int skip_count, const JointFilterNoise& noise)
     : skip_begin_(skip_begin), skip_count_(skip_count), r_(std::pow(std::max(noise.encoder, 1e-6), 2)),
-      s_a_(noise.acceleration), q_(Eigen::VectorXd::Zero(n)), qd_(Eigen::VectorXd::Zero(n)) {
-  P_ << r_, 0, 0, 1e-2;
+      s_a_(noise.acceleration), q_(n), qd_(n) {
+  reset(0, Eigen::VectorXd::Zero(n));
 }
 
 void JointFilter::reset(double t, const Eigen::VectorXd& q) {
@@ -30,15 +30,15 @@ void JointFilter::update(double t, const Eigen::VectorXd& q_measured) {
   const double p01 = P_(0, 1) + dt * P_(1, 1) + s_a_ * dt2 / 2;
   const double p11 = P_(1, 1) + s_a_ * dt;
   const double s = p00 + r_;
-  K_ = {p00 / s, p01 / s};
-  P_ << (1 - K_[0]) * p00, (1 - K_[0]) * p01, (1 - K_[0]) * p01, p11 - K_[1] * p01;
+  const double k0 = p00 / s, k1 = p01 / s;
+  P_ << (1 - k0) * p00, (1 - k0) * p01, (1 - k0) * p01, p11 - k1 * p01;
   // Each joint: predict with its velocity, correct with its innovation.
   for (int i = 0; i < q_.size(); ++i) {
     if (!filtered(i)) continue;
     const double predicted = q_[i] + dt * qd_[i];
     const double innovation = q_measured[i] - predicted;
-    q_[i] = predicted + K_[0] * innovation;
-    qd_[i] += K_[1] * innovation;
+    q_[i] = predicted + k0 * innovation;
+    qd_[i] += k1 * innovation;
   }
 }
 

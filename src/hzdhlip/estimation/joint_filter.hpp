@@ -5,8 +5,9 @@
 // S_a the spectral density of the joints' acceleration [rad²/s³] and σ the encoder noise [rad].
 // Every joint has the same model and the same sample times, so they share one covariance
 // (and one gain) and the filter costs a 2 × 2 update per tick and a few operations per joint.
-// Against a low-pass on encoder differences it filters the angle as well, and for the same
-// noise it lags less (docs/results.md, "The joint-state filter").
+// Unlike a low-pass on encoder differences it filters the angle as well; on its own model its
+// velocity error is below such a low-pass's at any cut-off (EstimationJointFilter.*; in the
+// closed loop: docs/results.md, "The joint-state filter").
 //
 // No allocation after construction.
 #pragma once
@@ -32,7 +33,6 @@ class JointFilter {
   const Eigen::VectorXd& angles() const { return q_; }
   const Eigen::VectorXd& velocities() const { return qd_; }
   const Eigen::Matrix2d& covariance() const { return P_; }  // of (q, q̇), shared by every joint
-  const Eigen::Vector2d& gain() const { return K_; }        // the last update's Kalman gain
 
  private:
   bool filtered(int i) const { return i < skip_begin_ || i >= skip_begin_ + skip_count_; }
@@ -41,7 +41,6 @@ class JointFilter {
   double t_ = 0;
   Eigen::VectorXd q_, qd_;
   Eigen::Matrix2d P_;
-  Eigen::Vector2d K_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace hzdhlip::est
