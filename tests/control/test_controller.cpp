@@ -299,6 +299,62 @@ TEST(ControlController, StepDownBeyondTheLegsReachLowersTheBody) {
   ASSERT_GT(t_first, T) << "the foot's target went beyond the leg's reach within 3 T";
 }
 
+// The stance leg's reach: the stance (left) leg straightened and swung back, so that its foot
+// lies behind the hip, as after a push at speed. Taken at the gait's COM height the hip would
+// lie beyond the straight leg's reach; the COM target is lowered so that the hip, moved with
+// the COM to the target's height, lies the reach (stepping.reach × the leg's length) from the
+// foot in the sagittal plane (hip, foot, COM and the length from MuJoCo's kinematics). Upright
+// nothing is lowered, nor with the foot beside the hip by the same distance (only the sagittal
+// distance counts).
+TEST(ControlController, StanceHipBeyondTheLegsReachLowersTheBody) {
+  const auto& a = adam();
+  const ControllerConfig cfg = defaultControllerConfig();
+  Eigen::VectorXd tau(a.model.nu);
+  auto d = makeData(a.mj.get());
+  const int hip = mj_name2id(a.mj.get(), mjOBJ_BODY, "left_hip_yaw_link");
+  const int foot = mj_name2id(a.mj.get(), mjOBJ_SITE, "left_foot");
+  const auto kinematics = [&](const Eigen::VectorXd& q) {
+    Eigen::VectorXd qd = Eigen::VectorXd::Zero(a.model.n);
+    dyn::toMujoco(a.model, q, qd, d->qpos, d->qvel);
+    mj_kinematics(a.mj.get(), d.get());
+    mj_comPos(a.mj.get(), d.get());
+  };
+  const auto xpos = [&](int body) { return Eigen::Vector3d(d->xpos + 3 * body); };
+  const auto footPos = [&]() { return Eigen::Vector3d(d->site_xpos + 3 * foot); };
+  mj_resetData(a.mj.get(), d.get());
+  mj_kinematics(a.mj.get(), d.get());
+  const double reach = cfg.step_reach * (xpos(hip) - footPos()).norm();  // the reference posture
+
+  // One tick of a controller reset in `s` with the left foot in contact (left stance).
+  const auto drop = [&](RobotState s) {
+    s.contact[1] = false;
+    Controller c(a.model, a.robot, a.lib, cfg);
+    c.reset(s);
+    s.t = 0.001;
+    c.update(s, {}, tau);
+    EXPECT_EQ(c.status().stance, Side::Left);
+    return c.status();
+  };
+  EXPECT_EQ(drop(standingState()).com_drop, 0.0) << "upright, the hip is within reach";
+
+  RobotState back = standingState();
+  back.q[a.model.coordinate("left_hip_pitch")] -= 0.2;
+  back.q[a.model.coordinate("left_knee_pitch")] = 0.0;
+  const ControllerStatus st = drop(back);
+  ASSERT_GT(st.com_drop, 0.02);
+  kinematics(back.q);
+  const Eigen::Vector3d com(d->subtree_com + 3 * 1);  // body 1 = torso: the robot
+  const Eigen::Vector3d r = xpos(hip) + Eigen::Vector3d(0, 0, st.com_target.z() - com.z()) - footPos();
+  EXPECT_NEAR(std::hypot(r.x(), r.z()), reach, 1e-6) << "the hip at the lowered target lies at the reach";
+
+  // The same distance sideways: the straight leg under the hip, swung out by its hip roll.
+  RobotState side = standingState();
+  side.q[a.model.coordinate("left_hip_pitch")] = 0.0;
+  side.q[a.model.coordinate("left_knee_pitch")] = 0.0;
+  side.q[a.model.coordinate("left_hip_roll")] += std::asin(std::min(0.95, std::abs(r.x()) / reach));
+  EXPECT_EQ(drop(side).com_drop, 0.0) << "the lateral distance is not counted";
+}
+
 // Height transition: a touchdown on a foot 2 cm higher than the last stance foot. Without it
 // the swing and COM height references jump at τ = 0 (they are relative to the new stance
 // foot); with it they start where they were and the jump fades out by smoothstep over

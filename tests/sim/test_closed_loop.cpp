@@ -198,6 +198,32 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
   EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
 }
 
+// The stance leg's reach (docs/controller.md step 9): walking at 0.8 m/s, a 4 N s backward
+// push (40 N for 0.1 s) asks for a short step, and the step after it for a long one; the COM
+// runs 0.2-0.3 m ahead of the stance foot, and at the gait's COM height the straight stance
+// leg pushes the robot off the ground (both feet in the air before the swing foot lands), then
+// a shin meets the floor. With the body lowered where the hip lies beyond the leg's reach,
+// none of these three (pushes of the choose set the mechanism was chosen on) falls: measured
+// recovered in 7, 6 and 6 steps; without the stance part of the lowering all three fell.
+TEST(SimClosedLoop, BackwardPushesAtSpeedKeepTheStanceFootDown) {
+  for (const double t : {5.0, 5.06, 5.12}) {
+    const Scenario sc = parseScenario(
+        "duration: 9.0\n"
+        "command: [[0.0, 0.0, 0.0, 0.0], [2.0, 0.8, 0.0, 0.0]]\n"
+        "pushes: [{t: " + std::to_string(t) + ", force: [-40, 0, 0], duration: 0.1}]\n"
+        "terrain: {type: flat}\nestimator: truth\nseed: 0\n",
+        "backward push at 0.8 m/s");
+    const SimResult r = simulate(setup(), sc);
+    const std::string what = "push at t = " + std::to_string(t) + " s";
+    std::printf("  %s: %s, %d steps\n", what.c_str(), r.fell ? "fell" : "stood",
+                r.pushes.empty() ? -1 : r.pushes[0].recovery_steps);
+    EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
+    ASSERT_EQ(r.pushes.size(), 1u);
+    testing::expectPushReachedTheRobot(r.pushes[0], sc, what);
+    EXPECT_TRUE(r.pushes[0].recovered) << what;
+  }
+}
+
 // The capture plan (stepping.capture): three 6 N s lateral pushes, cells of
 // data/sweeps/push_lateral_choose.yaml where the plan changes the recovery. With the defaults
 // each is recovered within 3, 3 and 4 steps (measured 3, 3, 4); with `stepping: {capture: 0}`

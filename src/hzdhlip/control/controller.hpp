@@ -69,7 +69,8 @@ struct ControllerStatus {
   double hlip_period = 0;                // the step's expected duration (period × touchdown_phase) or chosen one [s]
   double touchdown_phase = 1;            // estimated τ of the next touchdown (step-time adaptation)
   Eigen::Vector3d swing_target = Eigen::Vector3d::Zero();  // swing foot reference, rel. stance foot, heading frame
-  double com_drop = 0;  // COM target lowered in a step down beyond the swing leg's reach [m] (0: none)
+  double com_drop = 0;  // COM target lowered where a leg would not reach (step down, stance) [m]
+  Eigen::Vector3d com_target = Eigen::Vector3d::Zero();   // the IK's COM target (world), com_drop included
   Eigen::Vector3d swing_foot = Eigen::Vector3d::Zero();    // measured swing foot, same frame
   double ik_residual = 0;                // largest IK task residual [m or rad]
   // The robot's actual pre-impact state at the last touchdown (rel. the old stance foot,

@@ -127,6 +127,8 @@ struct ControllerData {
     Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_v = Eigen::Vector3d::Zero();  // COM (world)
     Eigen::Vector3d L_st = Eigen::Vector3d::Zero();  // angular momentum about the stance foot (world)
     Eigen::Vector3d hip_sw = Eigen::Vector3d::Zero();  // the swing leg's top link origin (world)
+    Eigen::Vector3d hip_st = Eigen::Vector3d::Zero();  // the stance leg's (world)
+    double com_drop_rate = 0;                          // the COM target's rate while lowered [m/s]
     double tau = 0, tc = 0;      // phase, and the phase clamped to [0, 1]
     double Tp = 0;               // time per unit of phase: T, or 1 / phase_rate once retimed [s]
     int side = 0;                // stance side (Side as int)

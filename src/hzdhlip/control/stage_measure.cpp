@@ -16,6 +16,7 @@ void stageMeasure(const ControllerModel& m, ControllerData& d, const RobotState&
   d.tick.com_v = dyn::comVelocity(m.model, d.kin);
   d.tick.L_st = dyn::angularMomentum(m.model, d.kin, Eigen::Vector3d(d.tick.p_st));
   d.tick.hip_sw = d.kin.p[m.leg_top[1 - sti]];
+  d.tick.hip_st = d.kin.p[m.leg_top[sti]];
 }
 
 }  // namespace hzdhlip::control

@@ -5,7 +5,9 @@
 //   COM           x, y where they are (not commanded: underactuated); z = p_st,z + com_z(τ),
 //                 plus the height transition's fade (stage_touchdown.cpp); in a step down
 //                 (τ > 1, the swing foot still descending) lowered by what the swing foot's
-//                 target lies below the swing leg's reach from its hip (comDrop)
+//                 target lies below the swing leg's reach from its hip (stepDownDrop), and
+//                 lowered where the stance hip would lie beyond the stance leg's reach
+//                 (stanceReachDrop)
 //   torso         roll, pitch, yaw = ψ_h + yaw(τ) (lateral angles mirrored in right stance)
 //   joint tasks   the gait's joint outputs (mirrored in right stance); the hip yaws turn:
 //                 the stance leg keeps its world yaw from touchdown, the swing leg
@@ -19,18 +21,52 @@
 namespace hzdhlip::control {
 namespace {
 
+// How far the COM target is lowered, and its rate target while it is.
+struct Drop {
+  double value = 0;  // [m]
+  double rate = 0;   // the COM target's vertical rate while lowered [m/s]
+};
+
 // Step down: once the swing foot descends past τ = 1 (it has not found the ground), the body
 // comes down with it where the swing leg could not otherwise reach. The COM target is lowered
 // by what the foot's target lies below the reach (stepping.reach × the leg's length) of its
-// hip, the hip taken at the COM's target height; 0 while the foot is within reach.
-double comDrop(const ControllerModel& m, const ControllerData& d, const IkTargets& tg) {
+// hip, the hip taken at the COM's target height; 0 while the foot is within reach. Lowered,
+// the target's rate is the gait's plus the foot's descent.
+Drop stepDownDrop(const ControllerModel& m, const ControllerData& d, const IkTargets& tg) {
   const ControllerData::Tick& k = d.tick;
-  if (k.tau <= 1.0 || m.cfg.step_reach <= 0) return 0.0;
+  if (k.tau <= 1.0) return {};
   const double r = m.cfg.step_reach * m.leg_length[1 - k.side];
   const Eigen::Vector2d dxy = tg.swing_foot.head<2>() - k.hip_sw.head<2>();
   const double reach_z = std::sqrt(std::max(0.0, r * r - dxy.squaredNorm()));
   const double hip_z = k.hip_sw.z() + (tg.com.z() - k.com.z());
-  return std::max(0.0, hip_z - tg.swing_foot.z() - reach_z);
+  const double drop = std::max(0.0, hip_z - tg.swing_foot.z() - reach_z);
+  return {drop, d.outDot(kComZ, k.tc) / k.Tp + k.sz_d};
+}
+
+// The stance leg's reach: with the COM far ahead of or behind the stance foot (walking fast,
+// after a sagittal push) the gait's COM height can put the stance hip beyond the leg's reach
+// (stepping.reach × its length) from the foot; the straight leg then pushes the robot off the
+// ground. The COM target is lowered by what the hip, taken at the COM's target height, lies
+// above the reach: reach_z = sqrt((reach · L)² − dx²), dx the hip's sagittal distance from the
+// foot (heading frame). Lowered, the target follows reach_z: rate −dx ẋ / reach_z, ẋ the COM's
+// sagittal velocity. (The lateral distance is not counted: with it, lateral pushes lowered the
+// body and fewer were recovered; docs/results.md, "The stance leg's reach".)
+Drop stanceReachDrop(const ControllerModel& m, const ControllerData& d, const IkTargets& tg) {
+  const ControllerData::Tick& k = d.tick;
+  const double r = m.cfg.step_reach * m.leg_length[k.side];
+  const Eigen::Matrix2d Rt = k.R.transpose();
+  const double dx = (Rt * (k.hip_st - k.p_st).head<2>()).x();
+  const double reach_z = std::sqrt(std::max(1e-6, r * r - dx * dx));
+  const double hip_z = k.hip_st.z() + (tg.com.z() - k.com.z());
+  const double drop = std::max(0.0, hip_z - k.p_st.z() - reach_z);
+  return {drop, -dx * (Rt * k.com_v.head<2>()).x() / reach_z};
+}
+
+// The larger of the two (none with stepping.reach 0).
+Drop comDrop(const ControllerModel& m, const ControllerData& d, const IkTargets& tg) {
+  if (m.cfg.step_reach <= 0) return {};
+  const Drop sw = stepDownDrop(m, d, tg), st = stanceReachDrop(m, d, tg);
+  return sw.value >= st.value ? sw : st;
 }
 
 void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState& s) {
@@ -44,8 +80,11 @@ void taskPositions(const ControllerModel& m, ControllerData& d, const RobotState
   // Height transition: the COM height moves from the last stance level to the new one.
   k.com_fade = d.com_z_jump != 0 ? fadeOut(d.com_z_jump, k.tau, m.cfg.height_transition_com_phase, k.Tp) : Fade{0, 0};
   tg.com.z() += k.com_fade.value;
-  d.st.com_drop = comDrop(m, d, tg);
+  const Drop drop = comDrop(m, d, tg);
+  d.st.com_drop = drop.value;
+  k.com_drop_rate = drop.rate;
   tg.com.z() -= d.st.com_drop;
+  d.st.com_target = tg.com;
   d.com_z_ref = tg.com.z();
   d.have_com_z_ref = true;
   k.yaw_meas = s.q[m.base + 5];
@@ -66,8 +105,8 @@ void taskRates(ControllerData& d) {
   rt.swing_foot.head<2>() = k.R * rel_d + k.cmd.yaw_rate * Eigen::Vector2d(-(k.R * rel).y(), (k.R * rel).x());
   rt.swing_foot.z() = k.sz_d + k.sw_fade.rate;
   rt.com.head<2>() = k.com_v.head<2>();
-  // (While lowered for a step down, the COM target descends with the swing foot's.)
-  rt.com.z() = d.outDot(kComZ, k.tc) / T + k.com_fade.rate + (d.st.com_drop > 0 ? k.sz_d : 0.0);
+  // (While lowered, the COM target moves at the lowering's rate: comDrop.)
+  rt.com.z() = (d.st.com_drop > 0 ? k.com_drop_rate : d.outDot(kComZ, k.tc) / T) + k.com_fade.rate;
   rt.torso_rpy = {k.mir * d.outDot(kRoll, k.tc) / T, d.outDot(kPitch, k.tc) / T,
                   k.cmd.yaw_rate + k.mir * d.outDot(kYaw, k.tc) / T};
 }
