@@ -169,7 +169,8 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
 // (data/sweeps/push_sagittal.yaml) that fell without it, each after a step longer than the
 // swing leg could reach (the IK's residual jumps, the torso pitches back at 5 rad/s, the
 // stance foot lifts). With the defaults none falls and each is recovered (measured 5, 4, 8
-// and 6 steps); with `stepping: {reach: 0}` at least three of them fall (measured four).
+// and 6 steps); with `stepping: {reach: 0}` at least two of them fall (measured four with
+// stepping.x_max 0.25, two with its default 0.3).
 TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
   const std::pair<double, double> pushes[4] = {{60, 5.167}, {60, 5.229}, {-60, 5.021}, {-60, 5.042}};
   int falls_without = 0;
@@ -195,7 +196,7 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
       EXPECT_LE(r.pushes[0].recovery_steps, 10) << what;
     }
   }
-  EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
+  EXPECT_GE(falls_without, 2) << "of the 4 pushes fell without the reach bound";
 }
 
 // The stance leg's reach (docs/controller.md step 9): walking at 0.8 m/s, a 4 N s backward

@@ -67,7 +67,7 @@ void steppingKeys(Schema<C>& c) {
   c.number("stepping.width", &C::step_width, Range::any(), "m", "P2 orbit's step width W; < 0: the blended gait's");
   c.number("stepping.filter_time", &C::step_filter_time, nonNegative(), "s",
            "time constant of the step-length low-pass (restarted each step); 0: off");
-  c.number("stepping.x_max", &C::step_x_max, positive(), "m", "bound on the sagittal step ℓ_x, either way");
+  c.number("stepping.x_max", &C::step_x_max, positive(), "m", "bound on the sagittal step ℓ_x, either way (beyond the sagittal reach's, which moves with the hip; chosen on push_at_speed_choose.yaml)");
   c.number("stepping.reach", &C::step_reach, Range::between(0, 1.5), "", "ℓ_x within the sagittal reach of the swing hip at touchdown: sqrt((reach · L)² − h²), L the leg's length, h the hip's height (chosen on the sagittal push sweep); the COM is lowered where the swing foot in a step down, or the stance hip (sagittally), is beyond reach · L; 0: off");
   c.number("stepping.y_min", &C::step_y_min, Range::atLeast(-0.1), "m",
            "the swing foot lands at least this far to its own side (negative: a crossing step)");

@@ -30,7 +30,7 @@ struct ControllerConfig {
   Eigen::Matrix2d gain_scale = (Eigen::Matrix2d() << 1.0, 1.0, 1.15, 0.75).finished();  // frontal: fitted to the lateral push sweep
   double step_width = -1;             // W [m]; < 0: the gait's step_width
   double step_filter_time = 0.01;     // time constant of the step-length low-pass [s]; 0 = off
-  double step_x_max = 0.25;           // |ℓ_x| bound [m]
+  double step_x_max = 0.3;            // |ℓ_x| bound [m]
   double step_reach = 0.98;           // ℓ_x within this fraction of the swing leg's length of its hip at touchdown; 0: off
   double step_y_min = 0.03;           // lateral foot distance bounds: the swing foot lands at
   double step_y_max = 0.45;           //   least / at most this far to its own side [m]
