@@ -74,7 +74,9 @@ RunFn setupGait(CLI::App& sub) {
       j["status"] = s.status;
       j["ipopt_status"] = s.ipopt_status;
       j["iterations"] = s.iterations;
+      j["coarse_iterations"] = s.coarse_iterations;
       j["seconds"] = s.seconds;
+      j["coarse_seconds"] = s.coarse_seconds;
       j["cpu_seconds"] = s.cpu_seconds;
       j["eval_seconds"] = s.eval_seconds;
       j["eval_cpu_seconds"] = s.eval_cpu_seconds;

@@ -4,12 +4,17 @@
 //
 //   build/hzdhlip_bench --benchmark_filter=Hzd
 //
-// Counters: iterations, cpu_s (process CPU time of the solve), eval_s (our evaluations),
-// ipopt_s (the rest of the wall time), eval_share, cost. "Coarse" is the test configuration
+// Counters: iterations (coarse_iterations and coarse_s of them in the coarse stage of a cold
+// start), cpu_s (process CPU time of the solve), eval_s (our evaluations), ipopt_s (the rest
+// of the wall time), eval_share, cost; solveColdRange: max_s, median_s and within_5s over
+// the cold solves of -0.5 ... 1.2 m/s. "Coarse" is the test configuration
 // (4 intervals, degree 4); "Default" is data/hzd/default.yaml (10 intervals, degree 5).
 // Solves use the exact Hessian (the default); *Lbfgs the limited-memory quasi-Newton. Warm
 // solves start from the solved neighbour's primal and dual point (as `hzdhlip library`).
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <vector>
 
 #include "hzdhlip/hzd/config.hpp"
 #include "hzdhlip/hzd/initial_guess.hpp"
@@ -39,6 +44,8 @@ HzdConfig config(bool coarse, bool lbfgs = false) {
 
 void report(benchmark::State& st, const GaitSolution& s) {
   st.counters["iterations"] = s.iterations;
+  st.counters["coarse_iterations"] = s.coarse_iterations;
+  st.counters["coarse_s"] = s.coarse_seconds;
   st.counters["cpu_s"] = s.cpu_seconds;
   st.counters["eval_cpu_s"] = s.eval_cpu_seconds;
   st.counters["ipopt_cpu_s"] = s.cpu_seconds - s.eval_cpu_seconds;
@@ -56,6 +63,32 @@ void solveCold(benchmark::State& st, bool coarse, double vx, bool lbfgs) {
   const HzdConfig c = config(coarse, lbfgs);
   const GaitProblem p(adam(), c, vx);
   for (auto _ : st) report(st, solveGait(p));
+}
+
+// Cold starts at every speed of the bundled range, -0.5 ... 1.2 m/s in steps of 0.1 (the
+// issue's "any speed"): the slowest and the median wall time, how many within 5 s, the
+// iterations summed, and how many solved.
+void solveColdRange(benchmark::State& st) {
+  const HzdConfig c = config(false);
+  for (auto _ : st) {
+    std::vector<double> seconds;
+    int iterations = 0, solved = 0;
+    for (int i = -5; i <= 12; ++i) {
+      const GaitSolution s = solveGait(GaitProblem(adam(), c, 0.1 * i));
+      seconds.push_back(s.seconds);
+      iterations += s.iterations;
+      solved += s.success ? 1 : 0;
+    }
+    std::sort(seconds.begin(), seconds.end());
+    st.counters["max_s"] = seconds.back();
+    st.counters["median_s"] = 0.5 * (seconds[seconds.size() / 2 - 1] + seconds[seconds.size() / 2]);
+    st.counters["within_5s"] = static_cast<double>(std::count_if(seconds.begin(), seconds.end(), [](double t) { return t <= 5.0; }));
+    st.counters["iterations"] = iterations;
+    st.counters["solved"] = solved;
+    double total = 0;
+    for (double t : seconds) total += t;
+    st.SetIterationTime(total);
+  }
 }
 
 // Warm start at vx = 0.2 m/s from the solved gait at 0.1 m/s (not timed): primal and dual.
@@ -112,6 +145,7 @@ BENCHMARK_CAPTURE(solveCold, HzdCoarseLbfgs, true, 0.2, true)->UseManualTime()->
 BENCHMARK_CAPTURE(solveWarm, HzdCoarse, true)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(solveCold, HzdDefault, false, 0.2, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(solveCold, HzdDefault045, false, 0.45, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(solveColdRange)->Name("solveColdRange/HzdDefault")->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(solveWarm, HzdDefault, false)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

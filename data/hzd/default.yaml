@@ -2,6 +2,8 @@
 # Every key is documented in docs/hzd.md; keys left out keep the built-in defaults.
 intervals: 10            # Hermite-Simpson intervals (21 nodes)
 bezier_degree: 5
+coarse_intervals: 4       # cold starts: first the gait at 4 intervals, degree 4 (docs/hzd.md)
+coarse_bezier_degree: 4
 period: 0.25             # T_S [s]
 step_width: 0.165        # W [m]
 z0: 0.60                 # nominal COM height [m]

@@ -23,6 +23,8 @@ void bindHzd(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("intervals", &HzdConfig::intervals)
       .def_readwrite("bezier_degree", &HzdConfig::bezier_degree)
+      .def_readwrite("coarse_intervals", &HzdConfig::coarse_intervals)
+      .def_readwrite("coarse_bezier_degree", &HzdConfig::coarse_bezier_degree)
       .def_readwrite("period", &HzdConfig::period)
       .def_readwrite("step_width", &HzdConfig::step_width)
       .def_readwrite("z0", &HzdConfig::z0)
@@ -85,6 +87,7 @@ void bindHzd(py::module_& m) {
         r["ipopt_status"] = s.ipopt_status;
         r["success"] = s.success;
         r["iterations"] = s.iterations;
+        r["coarse_iterations"] = s.coarse_iterations;
         r["seconds"] = s.seconds;
         r["constraint_violation"] = s.constraint_violation;
         r["violation_where"] = s.violation_where;

@@ -226,6 +226,8 @@ TEST(HzdConfig, TerrainOptionsAreSubMapsOfTheirOwn) {
       {"clearance_from: 0.7\nclearance_to: 0.3\n", "key 'clearance_to'"},
       {"torso_pitch_min: 0.3\ntorso_pitch_max: 0.2\n", "key 'torso_pitch_max'"},
       {"intervals: 10\nintervals: 12\n", "given twice"},
+      {"coarse_intervals: 1\n", "key 'coarse_intervals'"},
+      {"coarse_bezier_degree: 2\n", "key 'coarse_bezier_degree'"},
   };
   for (const auto& b : bad) {
     std::ofstream(f) << b.yaml;

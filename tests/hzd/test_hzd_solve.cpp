@@ -306,6 +306,41 @@ TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
   EXPECT_LE((g.torque - init.torque).cwiseAbs().maxCoeff(), 0.5);  // [N m], of up to 33.5
 }
 
+// A cold solve finer than the coarse stage (5 intervals, degree 5; the coarse stage 4 and 4,
+// the solve of solved()) is the coarse gait's solve followed by a solve from that gait: its
+// point is bitwise that of solveGait from toGait(the coarse solution), its iteration count
+// the sum of the two, of which coarse_iterations the coarse ones. Without the stage
+// (coarse_intervals 0) no coarse iterations are counted.
+TEST(HzdSolve, AColdStartGoesThroughTheCoarseStage) {
+  const Solved& coarse = solved();
+  ASSERT_TRUE(coarse.solution.success);
+  HzdConfig c = coarseConfig();
+  c.intervals = 5;
+  c.bezier_degree = 5;
+  ASSERT_EQ(c.coarse_intervals, coarse.config.intervals);
+  ASSERT_EQ(c.coarse_bezier_degree, coarse.config.bezier_degree);
+  const GaitProblem p(coarse.biped, c, kVx);
+  const GaitSolution staged = solveGait(p);
+  SolveOptions so;
+  so.init_gait = &coarse.gait;
+  const GaitSolution from_coarse = solveGait(p, so);
+  std::fprintf(stderr, "[coarse stage] %s: %d iterations (coarse %d), %.1f s (coarse %.1f s), cost %.5f\n",
+               staged.status.c_str(), staged.iterations, staged.coarse_iterations, staged.seconds,
+               staged.coarse_seconds, staged.cost);
+  ASSERT_TRUE(staged.success) << staged.status;
+  EXPECT_LE(p.maxViolation(staged.x).value, 1e-6);
+  EXPECT_EQ(staged.coarse_iterations, coarse.solution.iterations);
+  EXPECT_EQ(staged.iterations, coarse.solution.iterations + from_coarse.iterations);
+  EXPECT_GE(staged.seconds, staged.coarse_seconds);
+  EXPECT_EQ((staged.x - from_coarse.x).cwiseAbs().maxCoeff(), 0.0);
+
+  c.coarse_intervals = 0;
+  c.max_iterations = 3;
+  const GaitSolution direct = solveGait(GaitProblem(coarse.biped, c, kVx));
+  EXPECT_EQ(direct.coarse_iterations, 0);
+  EXPECT_EQ(direct.iterations, 3);
+}
+
 // The config's mu_init is IPOPT's first barrier parameter of a cold start: three cold solves
 // of the coarse problem stopped after 3 iterations, two with the default 0.1 and one with
 // 1e-3. The two with 0.1 end at the same point (bitwise: the next test), the one with 1e-3 far

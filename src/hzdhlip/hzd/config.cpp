@@ -63,6 +63,9 @@ const Schema<C>& hzdSchema() {
     // Discretisation
     c.integer("intervals", &C::intervals, Range::between(2, 200, "problem size"), "", "Hermite–Simpson intervals (2N+1 nodes)");
     c.integer("bezier_degree", &C::bezier_degree, Range::between(3, 20), "", "degree of every output");
+    c.integer("coarse_intervals", &C::coarse_intervals, Range::between(0, 200, "problem size"), "",
+              "cold starts: first solve the gait with this many intervals (0: no coarse stage; docs/hzd.md)");
+    c.integer("coarse_bezier_degree", &C::coarse_bezier_degree, Range::between(3, 20), "", "... and this output degree");
     c.number("output_gain", &C::output_gain, kNonNegative, "1/s", "ε of the output-error dynamics");
     // The gait
     c.number("period", &C::period, kPositive, "s", "T_S");
@@ -132,6 +135,7 @@ void HzdConfig::validate(const std::string& where) const {
   const Where at{where, ""};
   hzdSchema().check(*this, at);
   if (linear_solver.empty()) (at / "linear_solver").fail("expected a solver name, got an empty string");
+  if (coarse_intervals == 1) (at / "coarse_intervals").fail("expected 0 (no coarse stage) or at least 2, got 1");
   if (clearance_from > clearance_to) {
     (at / "clearance_to").fail("expected a phase >= clearance_from (" + yaml::formatNumber(clearance_from) +
                                "), got " + yaml::formatNumber(clearance_to));

@@ -30,6 +30,10 @@ struct HzdConfig {
   int intervals = 10;          // Hermite-Simpson intervals; 2 * intervals + 1 nodes
   int bezier_degree = 5;       // degree of every output polynomial
   double output_gain = 10.0;   // ε of the output error dynamics ë + 2ε ė + ε² e = 0 [1/s]
+  // A cold start first solves the same gait at this coarser resolution (from the kinematic
+  // guess) and starts from that gait (solver.hpp); 0: from the kinematic guess directly.
+  int coarse_intervals = 4;
+  int coarse_bezier_degree = 4;
 
   // ---- Gait (the request)
   double period = 0.25;        // single-support duration T_S [s] (T_D = 0)

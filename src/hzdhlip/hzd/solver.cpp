@@ -81,20 +81,8 @@ void setIpoptOptions(Ipopt::IpoptApplication& app, const std::map<std::string, s
   }
 }
 
-}  // namespace
-
-IterationCallback stderrProgress(const std::string& prefix) {
-  return [prefix](const IterationInfo& it) {
-    if (it.iteration % 20 == 0) {
-      std::fprintf(stderr, "%s iter    objective    inf_pr    inf_du   lg(mu)    time\n", prefix.c_str());
-    }
-    std::fprintf(stderr, "%s%5d %12.6e %9.2e %9.2e %6.1f %7.1fs\n", prefix.c_str(), it.iteration, it.objective,
-                 it.inf_pr, it.inf_du, it.mu > 0 ? std::log10(it.mu) : -99.0, it.seconds);
-    return true;
-  };
-}
-
-GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
+// One IPOPT solve of p from o's start (a warm start, a gait file, or the kinematic guess).
+GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
   const HzdConfig& c = p.config();
   const double t0 = steadySeconds();
   const std::clock_t c0 = std::clock();
@@ -161,8 +149,10 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
   if (o.warm_start || o.init_gait) {
     // A primal warm start near the solution: a small barrier parameter and a small push
     // off the bounds keep IPOPT from walking away from it first.
+    // Without multipliers (a gait file, the coarse stage) IPOPT estimates them: a monotone
+    // barrier then takes fewer and more even iterations than the adaptive one (docs/hzd.md).
     opt.SetNumericValue("mu_init", c.warm_mu_init);
-    opt.SetStringValue("mu_strategy", c.warm_mu_strategy);
+    opt.SetStringValue("mu_strategy", duals ? c.warm_mu_strategy : "monotone");
     opt.SetNumericValue("bound_push", 1e-6);
     opt.SetNumericValue("bound_frac", 1e-6);
     opt.SetNumericValue("slack_bound_push", 1e-6);
@@ -224,6 +214,63 @@ GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
     s.status = "solver_error";
   }
   return s;
+}
+
+
+// Whether the config's coarse stage is coarser than the problem itself.
+bool hasCoarseStage(const HzdConfig& c) {
+  return c.coarse_intervals > 0 && c.coarse_intervals <= c.intervals && c.coarse_bezier_degree <= c.bezier_degree &&
+         (c.coarse_intervals < c.intervals || c.coarse_bezier_degree < c.bezier_degree);
+}
+
+// `total` with the work of an earlier stage added (iterations, times).
+GaitSolution withStage(GaitSolution total, const GaitSolution& stage) {
+  total.coarse_iterations += stage.iterations;
+  total.coarse_seconds += stage.seconds;
+  total.iterations += stage.iterations;
+  total.seconds += stage.seconds;
+  total.cpu_seconds += stage.cpu_seconds;
+  total.eval_seconds += stage.eval_seconds;
+  total.eval_cpu_seconds += stage.eval_cpu_seconds;
+  return total;
+}
+
+// A cold start in two stages: the gait at the coarse resolution from the kinematic guess,
+// then p from that gait. Where a stage fails, p from the kinematic guess.
+GaitSolution solveCoarseToFine(const GaitProblem& p, const SolveOptions& o) {
+  HzdConfig cc = p.config();
+  cc.intervals = cc.coarse_intervals;
+  cc.bezier_degree = cc.coarse_bezier_degree;
+  cc.coarse_intervals = 0;
+  const GaitProblem coarse(p.biped(), cc, p.vx());
+  SolveOptions co;
+  co.progress = o.progress;
+  const GaitSolution cs = solveOnce(coarse, co);
+  if (!cs.success) return withStage(solveOnce(p, o), cs);
+  const Gait start = toGait(coarse, cs);
+  SolveOptions fo = o;
+  fo.init_gait = &start;
+  const GaitSolution fs = withStage(solveOnce(p, fo), cs);
+  if (fs.success) return fs;
+  return withStage(solveOnce(p, o), fs);
+}
+
+}  // namespace
+
+GaitSolution solveGait(const GaitProblem& p, const SolveOptions& o) {
+  if (o.warm_start || o.init_gait || !hasCoarseStage(p.config())) return solveOnce(p, o);
+  return solveCoarseToFine(p, o);
+}
+
+IterationCallback stderrProgress(const std::string& prefix) {
+  return [prefix](const IterationInfo& it) {
+    if (it.iteration % 20 == 0) {
+      std::fprintf(stderr, "%s iter    objective    inf_pr    inf_du   lg(mu)    time\n", prefix.c_str());
+    }
+    std::fprintf(stderr, "%s%5d %12.6e %9.2e %9.2e %6.1f %7.1fs\n", prefix.c_str(), it.iteration, it.objective,
+                 it.inf_pr, it.inf_du, it.mu > 0 ? std::log10(it.mu) : -99.0, it.seconds);
+    return true;
+  };
 }
 
 Gait toGait(const GaitProblem& p, const GaitSolution& s) {

@@ -31,8 +31,10 @@ struct GaitSolution {
   std::string status;
   std::string ipopt_status;  // IPOPT's own return status name
   bool success = false;
-  int iterations = 0;
+  int iterations = 0;          // of every stage
+  int coarse_iterations = 0;   // of them, in the coarse stage of a cold start (and a failed fine one)
   double seconds = 0;          // wall time of the solve [s]
+  double coarse_seconds = 0;   // of it, in the coarse stage [s]
   double cpu_seconds = 0;      // CPU time of the process during the solve [s]
   double eval_seconds = 0;     // of the wall time, in our function and derivative evaluations [s]
   double eval_cpu_seconds = 0;  // of the CPU time, in them [s]
@@ -46,6 +48,10 @@ struct GaitSolution {
   Multipliers multipliers;     // IPOPT's at x (empty when IPOPT did not run)
 };
 
+// A cold start (no warm start, no gait file) with a coarse stage in the config
+// (coarse_intervals, coarse_bezier_degree) first solves the gait at that resolution from
+// kinematicGuess and starts from it (as from a gait file); should either stage fail, the
+// gait is solved from kinematicGuess directly. max_seconds holds per stage.
 // Builds the initial guess (warm start, gait file, or kinematicGuess), runs IPOPT with the
 // config's options (MUMPS, the exact or the limited-memory Hessian, user scaling) and
 // recomputes the violation at the result. IPOPT prints nothing on stdout; with
