@@ -74,7 +74,7 @@ void solveColdRange(benchmark::State& st) {
     std::vector<double> seconds;
     int iterations = 0, solved = 0;
     for (int i = -5; i <= 12; ++i) {
-      const GaitSolution s = solveGait(GaitProblem(adam(), c, 0.1 * i));
+      const GaitSolution s = solveGait(GaitProblem(adam(), c, i / 10.0));
       seconds.push_back(s.seconds);
       iterations += s.iterations;
       solved += s.success ? 1 : 0;
