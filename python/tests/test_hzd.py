@@ -44,12 +44,12 @@ def test_exception_in_callback_is_raised():
 
 
 def test_warm_start_at_a_solution_stays_there():
-    # Started at a gait this solver has just solved, with a small monotone barrier parameter,
-    # the optimiser is at a solution already: few iterations, the same outputs (docs/hzd.md).
+    # Started at a gait this solver has just solved, with a small barrier parameter (monotone,
+    # as every start from a gait file), the optimiser is at a solution already: few iterations,
+    # the same outputs (docs/hzd.md).
     config = coarse()
     cold = hzdhlip.solve_gait(0.3, config)
     assert cold["success"], cold["status"]
-    config.warm_mu_strategy = "monotone"
     config.warm_mu_init = 1e-6
     iterations = []
     r = hzdhlip.solve_gait(0.3, config, init=cold["gait"], progress=lambda info: iterations.append(info["iteration"]))

@@ -280,8 +280,8 @@ Gait bundledGait(double vx) {
 
 // Known answer: a solved gait given back as the initial guess is (up to the bound push of
 // 1e-6) a solution already, so the re-solve stays there: few iterations, the same cost and
-// the same trajectories. With the warm settings warm_mu_strategy: monotone and warm_mu_init:
-// 1e-6 and the exact Hessian, measured: 8 iterations against 71 for the cold solve (with
+// the same trajectories. With warm_mu_init 1e-6 (a start from a gait file has the monotone
+// barrier) and the exact Hessian, measured: 8 iterations against 71 for the cold solve (with
 // the limited-memory Hessian: 20 against about 580). The bounds: at most 60 iterations,
 // under a quarter of the cold solve's.
 TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
@@ -289,7 +289,6 @@ TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
   const Solved& cold = solved();  // the cold solve of the same problem, for comparison
   ASSERT_TRUE(cold.solution.success);
   HzdConfig c = coarseConfig();
-  c.warm_mu_strategy = "monotone";
   c.warm_mu_init = 1e-6;
   const GaitProblem p(cold.biped, c, kVx);
   SolveOptions so;

@@ -114,7 +114,7 @@ const Schema<C>& hzdSchema() {
     c.number("mu_init", &C::mu_init, kPositive, "", "IPOPT mu_init of cold starts");
     c.integer("lbfgs_memory", &C::lbfgs_memory, Range::atLeast(1), "", "limited_memory_max_history");
     c.number("warm_mu_init", &C::warm_mu_init, kPositive, "", "IPOPT mu_init of warm starts");
-    c.text("warm_mu_strategy", &C::warm_mu_strategy, {"adaptive", "monotone"}, "IPOPT mu_strategy of warm starts");
+    c.text("warm_mu_strategy", &C::warm_mu_strategy, {"adaptive", "monotone"}, "IPOPT mu_strategy of warm starts with multipliers (without: monotone)");
     c.integer("print_level", &C::print_level, Range::between(0, 12), "", "IPOPT's own log level, to stderr");
     c.flag("print_progress", &C::print_progress, "one line per iteration on stderr");
     c.text("linear_solver", &C::linear_solver, {}, "IPOPT linear_solver");

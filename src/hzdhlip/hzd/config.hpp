@@ -97,9 +97,11 @@ struct HzdConfig {
   // cold gaits but sends the library's chain from its 0 m/s start to worse minima backward:
   // docs/hzd.md, "The first barrier parameter of cold starts".
   double mu_init = 0.1;
-  double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour or --init)
-  // IPOPT mu_strategy for warm starts: "adaptive" (as cold starts) or "monotone". With
-  // "monotone" and a small warm_mu_init (1e-6) a start at or near a solution stays there.
+  double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour, --init, coarse stage)
+  // IPOPT mu_strategy for warm starts with the neighbour's multipliers: "adaptive" or
+  // "monotone" (starts without multipliers, from a gait file or the coarse stage, are
+  // monotone). With "monotone" and a small warm_mu_init (1e-6) a start at or near a solution
+  // stays there.
   std::string warm_mu_strategy = "adaptive";
   // IPOPT hessian_approximation: "exact" (the blocks' exact Hessians, block.hpp) or
   // "limited-memory" (quasi-Newton, lbfgs_memory pairs).
