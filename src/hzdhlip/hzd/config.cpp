@@ -120,7 +120,7 @@ const Schema<C>& hzdSchema() {
     c.text("linear_solver", &C::linear_solver, {}, "IPOPT linear_solver");
     c.integer("mumps_pivot_order", &C::mumps_pivot_order, Range::between(0, 7), "",
               "MUMPS ordering: 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD, 7 automatic");
-    c.number("max_seconds", &C::max_seconds, kPositive, "s", "wall-time limit per solve");
+    c.number("max_seconds", &C::max_seconds, kPositive, "s", "wall-time limit per solve (each stage of a cold start)");
     c.custom("ipopt", "mapping", "IPOPT option: value", "", "further IPOPT options verbatim",
              [](C& x, const YAML::Node& n, const Where& at) {
                if (!n.IsMap()) at.fail("expected a mapping of IPOPT option: value, got " + yaml::shown(n));

@@ -113,7 +113,7 @@ struct HzdConfig {
   // MUMPS's fill-reducing ordering (IPOPT mumps_pivot_order): 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD,
   // 5 METIS, 6 QAMD, 7 MUMPS's automatic choice.
   int mumps_pivot_order = 3;
-  double max_seconds = 1800;            // wall-time limit of one solve [s]
+  double max_seconds = 1800;            // wall-time limit of one solve (each stage of a cold start) [s]
   std::map<std::string, std::string> ipopt;  // further IPOPT options, passed verbatim
 
   // Throws InputError naming the key when a value is out of range. `where` prefixes it.
