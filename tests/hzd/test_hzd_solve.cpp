@@ -340,6 +340,28 @@ TEST(HzdSolve, AColdStartGoesThroughTheCoarseStage) {
   EXPECT_EQ(direct.iterations, 3);
 }
 
+// A progress callback that stops the solve in the coarse stage stops it: no fine or direct
+// solve follows (the callback sees exactly the iterations it allowed), the status is that of
+// a stopped solve, and the point is of the requested problem's layout.
+TEST(HzdSolve, AStopInTheCoarseStageEndsTheSolve) {
+  const Biped biped = loadBiped(defaultRobotConfigPath());
+  HzdConfig c = coarseConfig();
+  c.intervals = 5;
+  c.bezier_degree = 5;
+  const GaitProblem p(biped, c, kVx);
+  int calls = 0;
+  SolveOptions so;
+  so.progress = [&](const IterationInfo& it) { return ++calls, it.iteration < 3; };
+  const GaitSolution s = solveGait(p, so);
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.status, "not_converged");
+  EXPECT_EQ(s.ipopt_status, "User_Requested_Stop");
+  EXPECT_EQ(calls, 4);  // iterations 0 … 3 of the coarse stage
+  EXPECT_EQ(s.coarse_iterations, s.iterations);
+  EXPECT_EQ(s.x.size(), p.layout().size());
+  EXPECT_EQ(s.variables, p.layout().size());
+}
+
 // The config's mu_init is IPOPT's first barrier parameter of a cold start: three cold solves
 // of the coarse problem stopped after 3 iterations, two with the default 0.1 and one with
 // 1e-3. The two with 0.1 end at the same point (bitwise: the next test), the one with 1e-3 far

@@ -216,7 +216,6 @@ GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
   return s;
 }
 
-
 // Whether the config's coarse stage is coarser than the problem itself.
 bool hasCoarseStage(const HzdConfig& c) {
   return c.coarse_intervals > 0 && c.coarse_intervals <= c.intervals && c.coarse_bezier_degree <= c.bezier_degree &&
@@ -235,8 +234,29 @@ GaitSolution withStage(GaitSolution total, const GaitSolution& stage) {
   return total;
 }
 
+// Whether a solve was stopped from outside (the progress callback, or max_seconds).
+bool stopped(const GaitSolution& s) { return s.ipopt_status == "User_Requested_Stop"; }
+
+// The coarse stage `stage`, stopped, as a result of p: its status and work, p's sizes, and
+// p's kinematic guess as the point (the coarse point is of another layout).
+GaitSolution stoppedInCoarseStage(const GaitProblem& p, const GaitSolution& stage) {
+  GaitSolution s;
+  s.status = stage.status;
+  s.ipopt_status = stage.ipopt_status;
+  s.variables = p.layout().size();
+  s.constraints = p.rows();
+  s.x = kinematicGuess(p);
+  const auto viol = p.maxViolation(s.x);
+  s.constraint_violation = viol.value;
+  s.violation_where = viol.where;
+  s.cost = p.cost(s.x);
+  s.posture_cost = p.postureCost(s.x);
+  return withStage(s, stage);
+}
+
 // A cold start in two stages: the gait at the coarse resolution from the kinematic guess,
-// then p from that gait. Where a stage fails, p from the kinematic guess.
+// then p from that gait. Where a stage fails, p from the kinematic guess; a stage stopped
+// from outside stops the solve.
 GaitSolution solveCoarseToFine(const GaitProblem& p, const SolveOptions& o) {
   HzdConfig cc = p.config();
   cc.intervals = cc.coarse_intervals;
@@ -246,12 +266,13 @@ GaitSolution solveCoarseToFine(const GaitProblem& p, const SolveOptions& o) {
   SolveOptions co;
   co.progress = o.progress;
   const GaitSolution cs = solveOnce(coarse, co);
+  if (stopped(cs)) return stoppedInCoarseStage(p, cs);
   if (!cs.success) return withStage(solveOnce(p, o), cs);
   const Gait start = toGait(coarse, cs);
   SolveOptions fo = o;
   fo.init_gait = &start;
   const GaitSolution fs = withStage(solveOnce(p, fo), cs);
-  if (fs.success) return fs;
+  if (fs.success || stopped(fs)) return fs;
   return withStage(solveOnce(p, o), fs);
 }
 

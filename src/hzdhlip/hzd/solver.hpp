@@ -51,7 +51,9 @@ struct GaitSolution {
 // A cold start (no warm start, no gait file) with a coarse stage in the config
 // (coarse_intervals, coarse_bezier_degree) first solves the gait at that resolution from
 // kinematicGuess and starts from it (as from a gait file); should either stage fail, the
-// gait is solved from kinematicGuess directly. max_seconds holds per stage.
+// gait is solved from kinematicGuess directly. A stage stopped by the progress callback or by
+// max_seconds (which holds per stage) ends the solve; stopped in the coarse stage, the result
+// has the problem's kinematic guess as its point.
 // Builds the initial guess (warm start, gait file, or kinematicGuess), runs IPOPT with the
 // config's options (MUMPS, the exact or the limited-memory Hessian, user scaling) and
 // recomputes the violation at the result. IPOPT prints nothing on stdout; with
