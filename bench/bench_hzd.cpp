@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <numeric>
 #include <vector>
 
 #include "hzdhlip/hzd/config.hpp"
@@ -82,12 +83,11 @@ void solveColdRange(benchmark::State& st) {
     std::sort(seconds.begin(), seconds.end());
     st.counters["max_s"] = seconds.back();
     st.counters["median_s"] = 0.5 * (seconds[seconds.size() / 2 - 1] + seconds[seconds.size() / 2]);
-    st.counters["within_5s"] = static_cast<double>(std::count_if(seconds.begin(), seconds.end(), [](double t) { return t <= 5.0; }));
+    st.counters["within_5s"] =
+        static_cast<double>(std::count_if(seconds.begin(), seconds.end(), [](double t) { return t <= 5.0; }));
     st.counters["iterations"] = iterations;
     st.counters["solved"] = solved;
-    double total = 0;
-    for (double t : seconds) total += t;
-    st.SetIterationTime(total);
+    st.SetIterationTime(std::accumulate(seconds.begin(), seconds.end(), 0.0));
   }
 }
 

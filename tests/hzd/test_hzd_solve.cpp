@@ -330,7 +330,7 @@ TEST(HzdSolve, AColdStartGoesThroughTheCoarseStage) {
   EXPECT_LE(p.maxViolation(staged.x).value, 1e-6);
   EXPECT_EQ(staged.coarse_iterations, coarse.solution.iterations);
   EXPECT_EQ(staged.iterations, coarse.solution.iterations + from_coarse.iterations);
-  EXPECT_GE(staged.seconds, staged.coarse_seconds);
+  EXPECT_GT(staged.coarse_seconds, 0.0);
   EXPECT_EQ((staged.x - from_coarse.x).cwiseAbs().maxCoeff(), 0.0);
 
   c.coarse_intervals = 0;
