@@ -30,5 +30,6 @@ linear_solver: mumps
 mumps_pivot_order: 3     # SCOTCH: 6x less CPU per iteration than METIS at this size (docs/hzd.md)
 mu_strategy: monotone
 mu_init: 0.1             # cold starts; 1e-3: half the iterations of one cold gait (docs/hzd.md)
-warm_mu_init: 1.0e-4
+warm_mu_init: 1.0e-4        # warm starts with the neighbour's multipliers (library)
+init_mu_init: 1.0e-2        # starts from a gait without multipliers (--init, the coarse stage)
 warm_mu_strategy: adaptive    # or monotone: re-solves from a close gait in a few iterations (docs/hzd.md)

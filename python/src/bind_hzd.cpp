@@ -36,6 +36,7 @@ void bindHzd(py::module_& m) {
       .def_readwrite("tolerance", &HzdConfig::tolerance)
       .def_readwrite("max_seconds", &HzdConfig::max_seconds)
       .def_readwrite("warm_mu_init", &HzdConfig::warm_mu_init)
+      .def_readwrite("init_mu_init", &HzdConfig::init_mu_init)
       .def_readwrite("warm_mu_strategy", &HzdConfig::warm_mu_strategy)
       .def_readwrite("print_progress", &HzdConfig::print_progress)
       .def_readwrite("ipopt", &HzdConfig::ipopt);

@@ -45,6 +45,12 @@ TEST(HzdLayout, IndicesTileTheVectorWithoutGaps) {
   EXPECT_EQ(L.size(), L.impulse() + 3);
   EXPECT_DOUBLE_EQ(L.time(L.last()), 0.25);
   EXPECT_DOUBLE_EQ(L.h(), 0.25 / 3);
+  // With the CoT's split powers: 2 nu per node after the impulse.
+  const VariableLayout P(20, 14, 14, 3, 4, 0.25, 14);
+  EXPECT_EQ(P.powerPlus(0), P.impulse() + 3);
+  EXPECT_EQ(P.powerMinus(0), P.powerPlus(0) + 14);
+  EXPECT_EQ(P.powerPlus(1), P.powerMinus(0) + 14);
+  EXPECT_EQ(P.size(), P.powerPlus(0) + 7 * 28);
 }
 
 // Every block: AD Jacobian = central differences at a perturbed initial guess.

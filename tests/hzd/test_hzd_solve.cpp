@@ -242,6 +242,38 @@ TEST(HzdSolve, PhysicalBoundsHoldAtTheNodes) {
   }
 }
 
+// (f) The cost of transport charges the absolute joint powers exactly: at the solution the
+// split powers satisfy w⁺ − w⁻ = u ω and one of each pair is (up to the final barrier
+// parameter) zero, so the problem's cost equals the torque and CoT integrals recomputed here
+// from u and q̇ alone with |u ω| (Simpson weights h/6 [1 4 2 ... 4 1], m g d with d =
+// max(|v_x| T, d_min)).
+TEST(HzdSolve, TheCostOfTransportChargesTheAbsolutePowerExactly) {
+  const Solved& s = solved();
+  ASSERT_TRUE(s.solution.success);
+  const Biped& b = s.biped;
+  const auto& L = s.problem->layout();
+  ASSERT_EQ(L.power_slacks, b.nu());
+  const Eigen::VectorXd& x = s.solution.x;
+  const double d = std::max(std::abs(kVx) * L.period, s.config.cot_min_distance);
+  const double mgd = b.model.total_mass * std::abs(b.model.gravity.z()) * d;
+  double cost = 0;
+  for (int k = 0; k < L.nodes(); ++k) {
+    const Eigen::VectorXd omega = b.model.actuation.transpose() * x.segment(L.qd(k), L.n);
+    const double w = (k == 0 || k == L.last()) ? L.h() / 6 : (k % 2 ? 4 * L.h() / 6 : 2 * L.h() / 6);
+    double torque = 0, power = 0;
+    for (int i = 0; i < b.nu(); ++i) {
+      const double u = x[L.u(k) + i], p = u * omega[i];
+      const double wp = x[L.powerPlus(k) + i], wm = x[L.powerMinus(k) + i];
+      EXPECT_NEAR(wp - wm, p, 1e-6) << "node " << k << " joint " << i;
+      EXPECT_LE(std::min(wp, wm), 1e-3) << "node " << k << " joint " << i;  // [W]
+      torque += std::pow(u / s.problem->torqueLimit()[i], 2);
+      power += std::abs(p);
+    }
+    cost += w * (s.config.weight_torque / L.period * torque + s.config.weight_cot / mgd * power);
+  }
+  EXPECT_NEAR(s.solution.cost, cost, 1e-4 * cost);
+}
+
 // The Bézier outputs reproduce the actual outputs at the nodes, and the gait file round-trips.
 TEST(HzdSolve, OutputsMatchAndTheGaitFileRoundTrips) {
   const Solved& s = solved();
@@ -280,26 +312,29 @@ Gait bundledGait(double vx) {
 
 // Known answer: a solved gait given back as the initial guess is (up to the bound push of
 // 1e-6) a solution already, so the re-solve stays there: few iterations, the same cost and
-// the same trajectories. With warm_mu_init 1e-6 (a start from a gait file has the monotone
-// barrier) and the exact Hessian, measured: 8 iterations against 71 for the cold solve (with
-// the limited-memory Hessian: 20 against about 580). The bounds: at most 60 iterations,
-// under a quarter of the cold solve's.
-TEST(HzdInit, ResolvingABundledGaitFromItselfStaysAtIt) {
-  const Gait init = bundledGait(kVx);
-  const Solved& cold = solved();  // the cold solve of the same problem, for comparison
+// the same trajectories. The gait is the cold solve's own (solved()), written to a gait
+// file and read back; with init_mu_init 1e-6 (a start from a gait file has the monotone
+// barrier) and the exact Hessian. The bounds: at most 60 iterations, under a quarter of the
+// cold solve's.
+TEST(HzdInit, ResolvingASolvedGaitFromItselfStaysAtIt) {
+  const Solved& cold = solved();
   ASSERT_TRUE(cold.solution.success);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "hzdhlip_resolve_init.yaml";
+  saveGait(cold.gait, file);
+  const Gait init = loadGait(file);
+  std::filesystem::remove(file);
   HzdConfig c = coarseConfig();
-  c.warm_mu_init = 1e-6;
+  c.init_mu_init = 1e-6;
   const GaitProblem p(cold.biped, c, kVx);
   SolveOptions so;
   so.init_gait = &init;
   const GaitSolution s = solveGait(p, so);
-  std::fprintf(stderr, "[re-solve from the bundled gait] %s: %d iterations, %.1f s, cost %.7f (bundled %.7f)\n",
-               s.status.c_str(), s.iterations, s.seconds, s.cost, init.solver.cost);
+  std::fprintf(stderr, "[re-solve from the solved gait] %s: %d iterations, %.1f s, cost %.7f (cold %.7f, %d iterations)\n",
+               s.status.c_str(), s.iterations, s.seconds, s.cost, cold.solution.cost, cold.solution.iterations);
   ASSERT_TRUE(s.success) << s.status << " / " << s.ipopt_status;
   EXPECT_LE(s.iterations, 60);
   EXPECT_LT(4 * s.iterations, cold.solution.iterations);
-  EXPECT_NEAR(s.cost, init.solver.cost, 1e-4 * init.solver.cost);
+  EXPECT_NEAR(s.cost, cold.solution.cost, 1e-4 * cold.solution.cost);
   const Gait g = toGait(p, s);
   EXPECT_LE((g.q - init.q).cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_LE((g.torque - init.torque).cwiseAbs().maxCoeff(), 0.5);  // [N m], of up to 33.5

@@ -101,7 +101,6 @@ const Schema<C>& hzdSchema() {
     c.number("weight_posture", &C::weight_posture, kNonNegative, "",
              "weight of the posture term: the mean over nodes of Σ ((q_j − q_j,stand) / 1 rad)² over the arm joints and hip yaws (0: none)");
     c.number("cot_min_distance", &C::cot_min_distance, kPositive, "m", "d_min of the CoT term");
-    c.number("cot_smoothing", &C::cot_smoothing, kPositive, "W", "ε of the CoT term's smoothed absolute power sqrt(p² + ε²) − ε");
     // Solver
     c.integer("max_iterations", &C::max_iterations, Range::atLeast(1), "", "IPOPT max_iter");
     c.number("tolerance", &C::tolerance, kPositive, "", "IPOPT tol");
@@ -113,7 +112,8 @@ const Schema<C>& hzdSchema() {
     c.text("mu_strategy", &C::mu_strategy, {"monotone", "adaptive"}, "IPOPT mu_strategy of cold starts");
     c.number("mu_init", &C::mu_init, kPositive, "", "IPOPT mu_init of cold starts");
     c.integer("lbfgs_memory", &C::lbfgs_memory, Range::atLeast(1), "", "limited_memory_max_history");
-    c.number("warm_mu_init", &C::warm_mu_init, kPositive, "", "IPOPT mu_init of warm starts");
+    c.number("warm_mu_init", &C::warm_mu_init, kPositive, "", "IPOPT mu_init of warm starts with the neighbour's multipliers");
+    c.number("init_mu_init", &C::init_mu_init, kPositive, "", "IPOPT mu_init of starts from a gait without multipliers (--init, the coarse stage)");
     c.text("warm_mu_strategy", &C::warm_mu_strategy, {"adaptive", "monotone"}, "IPOPT mu_strategy of warm starts with multipliers (without: monotone)");
     c.integer("print_level", &C::print_level, Range::between(0, 12), "", "IPOPT's own log level, to stderr");
     c.flag("print_progress", &C::print_progress, "one line per iteration on stderr");

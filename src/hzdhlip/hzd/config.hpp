@@ -81,7 +81,6 @@ struct HzdConfig {
   double weight_cot = 1.0;
   double weight_posture = 0.0;         // 0: no posture term
   double cot_min_distance = 0.025;     // d = max(|vx| T, this) [m]
-  double cot_smoothing = 0.1;          // |p| ≈ sqrt(p² + ε²) − ε, ε [W]
 
   // ---- Solver
   int max_iterations = 3000;
@@ -97,11 +96,15 @@ struct HzdConfig {
   // cold gaits but sends the library's chain from its 0 m/s start to worse minima backward:
   // docs/hzd.md, "The first barrier parameter of cold starts".
   double mu_init = 0.1;
-  double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts (neighbour, --init, coarse stage)
+  double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts with the neighbour's multipliers
+  // IPOPT mu_init for starts from a gait without multipliers (--init, the coarse stage):
+  // IPOPT estimates the multipliers there, and 1e-2 took the fewest iterations from the
+  // coarse stage (docs/hzd.md, "The coarse stage, measured"); 1e-6 keeps a start at a
+  // solution there.
+  double init_mu_init = 1e-2;
   // IPOPT mu_strategy for warm starts with the neighbour's multipliers: "adaptive" or
   // "monotone" (starts without multipliers, from a gait file or the coarse stage, are
-  // monotone). With "monotone" and a small warm_mu_init (1e-6) a start at or near a solution
-  // stays there.
+  // monotone).
   std::string warm_mu_strategy = "adaptive";
   // IPOPT hessian_approximation: "exact" (the blocks' exact Hessians, block.hpp) or
   // "limited-memory" (quasi-Newton, lbfgs_memory pairs).

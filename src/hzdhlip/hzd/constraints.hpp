@@ -254,6 +254,30 @@ class RelabelConstraint : public AutoDiffBlock<RelabelConstraint> {
   const Biped& b_;
 };
 
+// The cost of transport's absolute powers, split (variables.hpp), node k:
+//   g_i = u_i ω_i − (w⁺_i − w⁻_i) = 0,   w⁺_i, w⁻_i >= 0 (variable bounds)     (nu rows) [W]
+// with ω = Bᵀ q̇ the actuated joint rates. The cost charges w⁺ + w⁻ (costs.hpp), which at
+// the optimum is |u_i ω_i|: the CoT's absolute value without a kink for Newton's method.
+// Variables: q̇, u, w⁺, w⁻ of node k.
+class PowerSplitConstraint : public AutoDiffBlock<PowerSplitConstraint> {
+ public:
+  PowerSplitConstraint(const Biped& b, const VariableLayout& L, int k)
+      : AutoDiffBlock("power_split[" + std::to_string(k) + "]",
+                      concat({indexRange(L.qd(k), L.n), indexRange(L.u(k), L.nu), indexRange(L.powerPlus(k), 2 * L.nu)}),
+                      b.nu()),
+        b_(b) {}
+  template <class S>
+  void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
+    const int n = b_.n(), nu = b_.nu();
+    const dyn::VecX<S> omega = b_.model.actuation.transpose().cast<S>() * x.segment(0, n);
+    g.resize(nu);
+    for (int i = 0; i < nu; ++i) g[i] = x[n + i] * omega[i] - (x[n + nu + i] - x[n + 2 * nu + i]);
+  }
+
+ private:
+  const Biped& b_;
+};
+
 // Friction pyramid on a contact force (or impulse) f = (f_x, f_y, f_z) [N or N s]:
 //   μ f_z − f_x >= 0,  μ f_z + f_x >= 0,  μ f_z − f_y >= 0,  μ f_z + f_y >= 0   (4 rows)
 // (f_z >= 0 is a variable bound.) Variables: the 3 components.

@@ -185,6 +185,15 @@ void completeGuess(const GaitProblem& p, Eigen::VectorXd& x, const CompleteOptio
     x.segment(L.impulse(), 3) = impulse;
     x[L.impulse() + 2] = std::max(x[L.impulse() + 2], 0.0);
   }
+  // The split joint powers of the CoT follow from u and q̇: w± = max(±u_i ω_i, 0).
+  for (int k = 0; k < K && L.power_slacks; ++k) {
+    const Eigen::VectorXd omega = b.model.actuation.transpose() * x.segment(L.qd(k), n);
+    for (int i = 0; i < nu; ++i) {
+      const double power = x[L.u(k) + i] * omega[i];
+      x[L.powerPlus(k) + i] = std::max(power, 0.0);
+      x[L.powerMinus(k) + i] = std::max(-power, 0.0);
+    }
+  }
 }
 
 Eigen::VectorXd kinematicGuess(const GaitProblem& p) {

@@ -34,7 +34,8 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
     throw InputError(s.str());
   }
   const int n = biped.n(), nu = biped.nu();
-  layout_ = VariableLayout(n, nu, biped.outputs(), config.intervals, config.bezier_degree, config.period);
+  layout_ = VariableLayout(n, nu, biped.outputs(), config.intervals, config.bezier_degree, config.period,
+                           config.weight_cot > 0 ? nu : 0);
   const VariableLayout& L = layout_;
 
   // H-LIP pre-impact targets: P1 in x, P2 (left stance) in y.
@@ -87,6 +88,8 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   }
   x_lower_[L.impulse() + 2] = 0.0;
   x_typical_.segment(L.impulse(), 3) << 0.5, 0.5, 2.0;
+  // Split joint powers: non-negative [W].
+  for (int k = 0; k < L.nodes(); ++k) x_lower_.segment(L.powerPlus(k), 2 * L.power_slacks).setZero();
 
   // ---- Constraints, node by node.
   if (config.shin && !biped.has_shins) {
@@ -103,6 +106,7 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
     if (k == 0) add(std::make_unique<OutputConstraint>(biped, L, k));
     add(std::make_unique<OutputDynamicsConstraint>(biped, L, k, config.output_gain));
     add(std::make_unique<FrictionConstraint>("friction[" + std::to_string(k) + "]", L.lambda(k), config.friction));
+    if (L.power_slacks) add(std::make_unique<PowerSplitConstraint>(biped, L, k));
     add(std::make_unique<SwingFootConstraint>(biped, L, k, clear ? config.swing_clearance : 0.0,
                                               config.min_foot_separation));
     if (const auto& a = config.touchdown_approach; a && tau >= a->phase - 1e-12 && k < L.last()) {
@@ -146,7 +150,6 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   w.torque = config.weight_torque;
   w.cot = config.weight_cot;
   w.distance = std::max(std::abs(vx) * config.period, config.cot_min_distance);
-  w.smoothing = config.cot_smoothing;
   for (int k = 0; k < L.nodes(); ++k) costs_.push_back(std::make_unique<NodeCost>(biped, L, k, u_max_, w));
   posture_begin_ = costs_.size();
   if (config.weight_posture > 0) {

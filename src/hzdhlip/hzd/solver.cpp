@@ -144,6 +144,13 @@ GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
     // it and refactorises should MUMPS run short). The factors are the same.
     opt.SetIntegerValue("mumps_mem_percent", 20);
   }
+  // The equality rows are nearly dependent around the periodic orbit (the H-LIP pre-impact,
+  // touchdown, relabelling and collocation rows of the base: smallest singular value about
+  // 1e-4 of the largest, row-normalised). IPOPT then misreads the inertia of the KKT matrix
+  // and shifts the Hessian at most iterations; a permanent perturbation of the constraint
+  // block (IPOPT's remedy for degenerate Jacobians) lets it take Newton steps
+  // (docs/hzd.md, "The coarse stage, measured"). An `ipopt:` entry overrides it.
+  opt.SetStringValue("perturb_always_cd", "yes");
   // Exact bounds: no relaxation, so the point IPOPT returns satisfies them as given.
   opt.SetNumericValue("bound_relax_factor", 0.0);
   if (o.warm_start || o.init_gait) {
@@ -151,7 +158,7 @@ GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
     // off the bounds keep IPOPT from walking away from it first.
     // Without multipliers (a gait file, the coarse stage) IPOPT estimates them: a monotone
     // barrier then takes fewer and more even iterations than the adaptive one (docs/hzd.md).
-    opt.SetNumericValue("mu_init", c.warm_mu_init);
+    opt.SetNumericValue("mu_init", duals ? c.warm_mu_init : c.init_mu_init);
     opt.SetStringValue("mu_strategy", duals ? c.warm_mu_strategy : "monotone");
     opt.SetNumericValue("bound_push", 1e-6);
     opt.SetNumericValue("bound_frac", 1e-6);

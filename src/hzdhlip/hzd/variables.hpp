@@ -12,6 +12,10 @@
 //   α (nout x (degree + 1)) Bézier coefficients of the outputs, output by output
 //   q̇⁺ (n)        post-impact velocity, before relabelling
 //   Λ (3)         impact impulse on the new stance (swing) foot [N s]
+//   node k (k = 0..K−1), with the cost of transport only (power_slacks = nu), 2 nu each:
+//     w⁺_k, w⁻_k (nu each) positive and negative parts of the joints' mechanical powers
+//                  u_i ω_i = w⁺_i − w⁻_i, w± >= 0 [W] (PowerSplitConstraint): the CoT's
+//                  |u_i ω_i| is w⁺_i + w⁻_i at the optimum, exactly and smoothly
 // The pre-impact state is node K−1: q⁻ = q_{K−1}, q̇⁻ = q̇_{K−1}.
 #pragma once
 
@@ -24,10 +28,12 @@ struct VariableLayout {
   int intervals = 0;  // N
   int degree = 0;     // Bézier degree
   double period = 0;  // T [s]
+  int power_slacks = 0;  // nu with the cost of transport, else 0
 
   VariableLayout() = default;
-  VariableLayout(int n_, int nu_, int nout_, int intervals_, int degree_, double period_)
-      : n(n_), nu(nu_), nout(nout_), intervals(intervals_), degree(degree_), period(period_) {}
+  VariableLayout(int n_, int nu_, int nout_, int intervals_, int degree_, double period_, int power_slacks_ = 0)
+      : n(n_), nu(nu_), nout(nout_), intervals(intervals_), degree(degree_), period(period_),
+        power_slacks(power_slacks_) {}
 
   int nodes() const { return 2 * intervals + 1; }
   int nodeSize() const { return 3 * n + nu + 3; }
@@ -45,7 +51,9 @@ struct VariableLayout {
   int alpha(int output) const { return nodes() * nodeSize() + output * coeffs(); }
   int qdPlus() const { return alpha(nout); }
   int impulse() const { return qdPlus() + n; }
-  int size() const { return impulse() + 3; }
+  int powerPlus(int k) const { return impulse() + 3 + 2 * k * power_slacks; }
+  int powerMinus(int k) const { return powerPlus(k) + power_slacks; }
+  int size() const { return powerPlus(nodes()); }
 };
 
 }  // namespace hzdhlip::hzd
