@@ -9,6 +9,8 @@
 #       --out data/gaits/adam_library.yaml
 # (about 1 s). Keys: docs/hzd.md.
 intervals: 4
+cot_smoothing: 0.1       # the CoT's smoothed |power| of the bundled library's gaits (the default 0
+                         # charges it exactly and solves 2-3x faster: docs/hzd.md)
 bezier_degree: 4
 lbfgs_memory: 6
 max_iterations: 1500

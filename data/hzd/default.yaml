@@ -19,6 +19,7 @@ friction: 0.6
 torque_limit: 33.5
 weight_torque: 1.0
 weight_cot: 1.0
+cot_smoothing: 0.0       # the CoT's |power| exactly (split power variables; docs/hzd.md)
 max_iterations: 3000
 tolerance: 1.0e-6
 acceptable_tolerance: 1.0e-3

@@ -8,6 +8,8 @@
 #       --out data/gaits/adam_library_terrain.yaml --json
 # (docs/results.md "Gait generation": CPU times, iterations, closed-loop figures).
 intervals: 10
+cot_smoothing: 0.1       # the CoT's smoothed |power| of the bundled library's gaits (the default 0
+                         # charges it exactly and solves 2-3x faster: docs/hzd.md)
 bezier_degree: 5
 swing_clearance: 0.07
 clearance_from: 0.3

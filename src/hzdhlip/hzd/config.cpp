@@ -101,6 +101,7 @@ const Schema<C>& hzdSchema() {
     c.number("weight_posture", &C::weight_posture, kNonNegative, "",
              "weight of the posture term: the mean over nodes of Σ ((q_j − q_j,stand) / 1 rad)² over the arm joints and hip yaws (0: none)");
     c.number("cot_min_distance", &C::cot_min_distance, kPositive, "m", "d_min of the CoT term");
+    c.number("cot_smoothing", &C::cot_smoothing, kNonNegative, "W", "0: the CoT's absolute joint powers exactly (split power variables); ε > 0: smoothed sqrt(p² + ε²) − ε (the bundled libraries: 0.1)");
     // Solver
     c.integer("max_iterations", &C::max_iterations, Range::atLeast(1), "", "IPOPT max_iter");
     c.number("tolerance", &C::tolerance, kPositive, "", "IPOPT tol");

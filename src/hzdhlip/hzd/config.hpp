@@ -81,6 +81,10 @@ struct HzdConfig {
   double weight_cot = 1.0;
   double weight_posture = 0.0;         // 0: no posture term
   double cot_min_distance = 0.025;     // d = max(|vx| T, this) [m]
+  // 0: the CoT's |u_i ω_i| exactly, as w⁺ + w⁻ of split power variables (variables.hpp);
+  // ε > 0: the smoothed sqrt(p² + ε²) − ε instead, without them (the bundled libraries:
+  // 0.1 W; docs/hzd.md).
+  double cot_smoothing = 0.0;          // [W]
 
   // ---- Solver
   int max_iterations = 3000;

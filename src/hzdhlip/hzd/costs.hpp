@@ -4,11 +4,13 @@
 //   ∫_0^T f dt ≈ Σ_k w_k f(t_k),  w = h/6 · [1, 4, 2, 4, 2, ..., 4, 1].
 // One block (of one row) per node k, the sum of the two terms at that node:
 //   w_k · ( w_torque / T · Σ_i (u_i / u_max,i)²                       (dimensionless)
-//         + w_cot / (m g d) · Σ_i (w⁺_i + w⁻_i) )                      (dimensionless)
-// with w⁺ − w⁻ = u_i ω_i the split joint powers [W] (PowerSplitConstraint; ω = Bᵀ q̇), whose
-// sum is the absolute mechanical power at the optimum, m the total mass,
-// d = max(|v_x| T, d_min) the distance of the step. Without the CoT (w_cot = 0) the layout
-// has no power variables and the block reads u only.
+//         + w_cot / (m g d) · Σ_i |u_i ω_i| )                          (dimensionless)
+// with ω = Bᵀ q̇ the actuated joint rates, m the total mass, d = max(|v_x| T, d_min) the
+// distance of the step. The absolute power [W] is, by the layout (variables.hpp):
+//   w⁺_i + w⁻_i         with the split powers (w⁺ − w⁻ = u_i ω_i, PowerSplitConstraint): the
+//                       block reads u and w±, and the sum is |u_i ω_i| at the optimum;
+//   sqrt(p² + ε²) − ε   without them (cot_smoothing ε > 0, p = u_i ω_i): the block reads q̇, u.
+// Without the CoT (w_cot = 0) there are no split powers either.
 // The posture term (PostureCost, only with w_posture > 0) is a mean over the K nodes:
 //   w_posture / K · Σ_j ((q_j − q_j,stand) / s)²,   s = 1 rad                (dimensionless)
 // over the joints of postureJoints() (the arms and the hip yaws), q_stand the robot file's
@@ -28,13 +30,11 @@ class NodeCost : public AutoDiffBlock<NodeCost> {
   struct Weights {
     double torque = 1, cot = 1;
     double distance = 0.025;  // d [m]
+    double smoothing = 0;     // ε [W]; used without split powers
   };
   NodeCost(const Biped& b, const VariableLayout& L, int k, const Eigen::VectorXd& u_max, const Weights& w)
-      : AutoDiffBlock("cost[" + std::to_string(k) + "]",
-                      L.power_slacks ? concat({indexRange(L.u(k), L.nu), indexRange(L.powerPlus(k), 2 * L.nu)})
-                                     : indexRange(L.u(k), L.nu),
-                      1),
-        nu_(b.nu()), powers_(L.power_slacks > 0), inv_umax2_(u_max.cwiseInverse().cwiseAbs2()) {
+      : AutoDiffBlock("cost[" + std::to_string(k) + "]", variables(L, k), 1),
+        b_(b), split_(L.power_slacks > 0), inv_umax2_(u_max.cwiseInverse().cwiseAbs2()), w_(w) {
     const double h = L.h();
     quad_ = (k == 0 || k == L.last()) ? h / 6 : (k % 2 ? 4 * h / 6 : 2 * h / 6);
     torque_scale_ = w.torque / L.period;
@@ -42,19 +42,36 @@ class NodeCost : public AutoDiffBlock<NodeCost> {
   }
   template <class S>
   void compute(const dyn::VecX<S>& x, dyn::VecX<S>& g) const {
+    const int n = b_.n(), nu = b_.nu();
     S torque(0), power(0);
-    for (int i = 0; i < nu_; ++i) torque += S(inv_umax2_[i]) * x[i] * x[i];
-    if (powers_) {
-      for (int i = 0; i < 2 * nu_; ++i) power += x[nu_ + i];
+    if (split_) {  // x = (u, w⁺, w⁻)
+      for (int i = 0; i < nu; ++i) torque += S(inv_umax2_[i]) * x[i] * x[i];
+      for (int i = 0; i < 2 * nu; ++i) power += x[nu + i];
+    } else {  // x = (q̇, u)
+      const auto u = x.segment(n, nu);
+      const dyn::VecX<S> omega = b_.model.actuation.transpose().cast<S>() * x.segment(0, n);
+      const S eps(w_.smoothing);
+      using std::sqrt;
+      for (int i = 0; i < nu; ++i) {
+        torque += S(inv_umax2_[i]) * u[i] * u[i];
+        if (w_.cot == 0) continue;  // (ε = 0 here only without the CoT)
+        const S p = u[i] * omega[i];
+        power += sqrt(p * p + eps * eps) - eps;
+      }
     }
     g.resize(1);
     g[0] = S(quad_) * (S(torque_scale_) * torque + S(cot_scale_) * power);
   }
 
  private:
-  int nu_ = 0;
-  bool powers_ = false;
+  static std::vector<int> variables(const VariableLayout& L, int k) {
+    if (L.power_slacks) return concat({indexRange(L.u(k), L.nu), indexRange(L.powerPlus(k), 2 * L.nu)});
+    return concat({indexRange(L.qd(k), L.n), indexRange(L.u(k), L.nu)});
+  }
+  const Biped& b_;
+  bool split_ = false;
   Eigen::VectorXd inv_umax2_;
+  Weights w_;
   double quad_ = 0, torque_scale_ = 0, cot_scale_ = 0;
 };
 

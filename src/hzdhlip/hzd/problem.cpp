@@ -35,7 +35,7 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   }
   const int n = biped.n(), nu = biped.nu();
   layout_ = VariableLayout(n, nu, biped.outputs(), config.intervals, config.bezier_degree, config.period,
-                           config.weight_cot > 0 ? nu : 0);
+                           config.weight_cot > 0 && config.cot_smoothing == 0 ? nu : 0);
   const VariableLayout& L = layout_;
 
   // H-LIP pre-impact targets: P1 in x, P2 (left stance) in y.
@@ -150,6 +150,7 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
   w.torque = config.weight_torque;
   w.cot = config.weight_cot;
   w.distance = std::max(std::abs(vx) * config.period, config.cot_min_distance);
+  w.smoothing = config.cot_smoothing;
   for (int k = 0; k < L.nodes(); ++k) costs_.push_back(std::make_unique<NodeCost>(biped, L, k, u_max_, w));
   posture_begin_ = costs_.size();
   if (config.weight_posture > 0) {

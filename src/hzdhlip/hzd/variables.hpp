@@ -12,7 +12,8 @@
 //   α (nout x (degree + 1)) Bézier coefficients of the outputs, output by output
 //   q̇⁺ (n)        post-impact velocity, before relabelling
 //   Λ (3)         impact impulse on the new stance (swing) foot [N s]
-//   node k (k = 0..K−1), with the cost of transport only (power_slacks = nu), 2 nu each:
+//   node k (k = 0..K−1), with the exact cost of transport only (power_slacks = nu; not with
+//   cot_smoothing > 0 or weight_cot = 0), 2 nu each:
 //     w⁺_k, w⁻_k (nu each) positive and negative parts of the joints' mechanical powers
 //                  u_i ω_i = w⁺_i − w⁻_i, w± >= 0 [W] (PowerSplitConstraint): the CoT's
 //                  |u_i ω_i| is w⁺_i + w⁻_i at the optimum, exactly and smoothly
