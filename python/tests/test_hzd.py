@@ -50,7 +50,7 @@ def test_warm_start_at_a_solution_stays_there():
     config = coarse()
     cold = hzdhlip.solve_gait(0.3, config)
     assert cold["success"], cold["status"]
-    config.warm_mu_init = 1e-6
+    config.init_mu_init = 1e-6
     iterations = []
     r = hzdhlip.solve_gait(0.3, config, init=cold["gait"], progress=lambda info: iterations.append(info["iteration"]))
     assert r["success"], r["status"]
