@@ -149,7 +149,7 @@ GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
   // 1e-4 of the largest, row-normalised). IPOPT then misreads the inertia of the KKT matrix
   // and shifts the Hessian at most iterations; a permanent perturbation of the constraint
   // block (IPOPT's remedy for degenerate Jacobians) lets it take Newton steps
-  // (docs/hzd.md, "The coarse stage, measured"). An `ipopt:` entry overrides it.
+  // (docs/hzd.md, "A perturbed constraint block"). An `ipopt:` entry overrides it.
   opt.SetStringValue("perturb_always_cd", "yes");
   // Exact bounds: no relaxation, so the point IPOPT returns satisfies them as given.
   opt.SetNumericValue("bound_relax_factor", 0.0);
