@@ -102,10 +102,9 @@ struct HzdConfig {
   double mu_init = 0.1;
   double warm_mu_init = 1e-4;           // IPOPT mu_init for warm starts with the neighbour's multipliers
   // IPOPT mu_init for starts from a gait without multipliers (--init, the coarse stage):
-  // IPOPT estimates the multipliers there, and 1e-2 took the fewest iterations from the
-  // coarse stage (docs/hzd.md, "The cost of transport's absolute power, measured"); 1e-6
-  // keeps a start at a
-  // solution there.
+  // IPOPT estimates the multipliers there; 1e-2 took the fewest iterations from the coarse
+  // stage (docs/hzd.md, "The cost of transport's absolute power, measured"), and 1e-6 keeps
+  // a start at a solution there.
   double init_mu_init = 1e-2;
   // IPOPT mu_strategy for warm starts with the neighbour's multipliers: "adaptive" or
   // "monotone" (starts without multipliers, from a gait file or the coarse stage, are
