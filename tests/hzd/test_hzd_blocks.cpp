@@ -234,6 +234,8 @@ TEST(HzdConfig, TerrainOptionsAreSubMapsOfTheirOwn) {
       {"intervals: 10\nintervals: 12\n", "given twice"},
       {"coarse_intervals: 1\n", "key 'coarse_intervals'"},
       {"coarse_bezier_degree: 2\n", "key 'coarse_bezier_degree'"},
+      {"cot_smoothing: -0.1\n", "key 'cot_smoothing'"},
+      {"init_mu_init: 0\n", "key 'init_mu_init'"},
   };
   for (const auto& b : bad) {
     std::ofstream(f) << b.yaml;
