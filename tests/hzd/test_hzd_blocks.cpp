@@ -53,45 +53,50 @@ TEST(HzdLayout, IndicesTileTheVectorWithoutGaps) {
   EXPECT_EQ(P.size(), P.powerPlus(0) + 7 * 28);
 }
 
-// Every block: AD Jacobian = central differences at a perturbed initial guess.
+// Every block: AD Jacobian = central differences at a perturbed initial guess; with the
+// CoT's split powers (cot_smoothing 0) and with its smoothed form (0.1 W).
 TEST(HzdDerivatives, EveryBlockMatchesFiniteDifferences) {
-  const GaitProblem p(adam(), smallConfig(), 0.2);
-  Eigen::VectorXd x = kinematicGuess(p);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> uni(-1, 1);
-  for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
-
-  std::vector<const Block*> blocks;
-  for (const auto& b : p.constraints()) blocks.push_back(b.get());
-  for (const auto& b : p.costs()) blocks.push_back(b.get());
   std::set<std::string> kinds;
-  for (const Block* b : blocks) {
-    const Eigen::VectorXd xb = b->gather(x);
-    Eigen::VectorXd g, g0, gp, gm;
-    Eigen::MatrixXd J;
-    b->jacobian(xb, g, J);
-    b->value(xb, g0);
-    ASSERT_EQ(J.rows(), b->rows()) << b->name();
-    ASSERT_EQ(J.cols(), static_cast<int>(xb.size())) << b->name();
-    EXPECT_LE((g - g0).cwiseAbs().maxCoeff(), 1e-12) << b->name() << ": AD value differs from the double value";
-    Eigen::MatrixXd Jfd(J.rows(), J.cols());
-    for (int c = 0; c < xb.size(); ++c) {
-      const double h = 1e-6 * std::max(1.0, std::abs(xb[c]));
-      Eigen::VectorXd xp = xb, xm = xb;
-      xp[c] += h;
-      xm[c] -= h;
-      b->value(xp, gp);
-      b->value(xm, gm);
-      Jfd.col(c) = (gp - gm) / (2 * h);
+  for (double smoothing : {0.0, 0.1}) {
+    HzdConfig config = smallConfig();
+    config.cot_smoothing = smoothing;
+    const GaitProblem p(adam(), config, 0.2);
+    Eigen::VectorXd x = kinematicGuess(p);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uni(-1, 1);
+    for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
+
+    std::vector<const Block*> blocks;
+    for (const auto& b : p.constraints()) blocks.push_back(b.get());
+    for (const auto& b : p.costs()) blocks.push_back(b.get());
+    for (const Block* b : blocks) {
+      const Eigen::VectorXd xb = b->gather(x);
+      Eigen::VectorXd g, g0, gp, gm;
+      Eigen::MatrixXd J;
+      b->jacobian(xb, g, J);
+      b->value(xb, g0);
+      ASSERT_EQ(J.rows(), b->rows()) << b->name();
+      ASSERT_EQ(J.cols(), static_cast<int>(xb.size())) << b->name();
+      EXPECT_LE((g - g0).cwiseAbs().maxCoeff(), 1e-12) << b->name() << ": AD value differs from the double value";
+      Eigen::MatrixXd Jfd(J.rows(), J.cols());
+      for (int c = 0; c < xb.size(); ++c) {
+        const double h = 1e-6 * std::max(1.0, std::abs(xb[c]));
+        Eigen::VectorXd xp = xb, xm = xb;
+        xp[c] += h;
+        xm[c] -= h;
+        b->value(xp, gp);
+        b->value(xm, gm);
+        Jfd.col(c) = (gp - gm) / (2 * h);
+      }
+      const double scale = std::max(1.0, Jfd.cwiseAbs().maxCoeff());
+      EXPECT_LE((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * scale) << b->name();
+      kinds.insert(b->name().substr(0, b->name().find('[')));
     }
-    const double scale = std::max(1.0, Jfd.cwiseAbs().maxCoeff());
-    EXPECT_LE((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * scale) << b->name();
-    kinds.insert(b->name().substr(0, b->name().find('[')));
   }
   // All constraint kinds were covered.
-  for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "friction", "swing_foot",
-                        "com_tracking", "collocation", "impact", "impulse_friction", "relabel", "touchdown",
-                        "hlip_pre_impact", "touchdown_approach", "shin", "cost", "posture"}) {
+  for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "friction", "power_split",
+                        "swing_foot", "com_tracking", "collocation", "impact", "impulse_friction", "relabel",
+                        "touchdown", "hlip_pre_impact", "touchdown_approach", "shin", "cost", "posture"}) {
     EXPECT_TRUE(kinds.count(k)) << "no block of kind " << k;
   }
 }

@@ -35,54 +35,58 @@ Eigen::VectorXd perturbedGuess(const GaitProblem& p, unsigned seed) {
 // weights; entries outside the block's derived Hessian pattern are zero; the Jacobian's
 // non-zeros lie in its derived pattern.
 TEST(HzdDerivatives, EveryBlockHessianMatchesFiniteDifferencesOfItsJacobian) {
-  const GaitProblem p(adam(), smallConfig(), 0.2);
-  const Eigen::VectorXd x = perturbedGuess(p, 7);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> uni(-1, 1);
-  std::vector<const Block*> blocks;
-  for (const auto& b : p.constraints()) blocks.push_back(b.get());
-  for (const auto& b : p.costs()) blocks.push_back(b.get());
   std::set<std::string> with_hessian;
-  for (const Block* b : blocks) {
-    const Eigen::VectorXd xb = b->gather(x);
-    const int nv = static_cast<int>(xb.size());
-    Eigen::VectorXd w(b->rows());
-    for (int r = 0; r < w.size(); ++r) w[r] = uni(rng);
-    Eigen::VectorXd g, h;
-    Eigen::MatrixXd J;
-    b->hessian(xb, w, h);
-    const auto& pattern = b->structure().hessian;
-    ASSERT_EQ(h.size(), static_cast<Eigen::Index>(pattern.size())) << b->name();
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nv, nv);
-    for (size_t e = 0; e < pattern.size(); ++e) {
-      H(pattern[e].first, pattern[e].second) += h[static_cast<Eigen::Index>(e)];
-      if (pattern[e].first != pattern[e].second) H(pattern[e].second, pattern[e].first) += h[static_cast<Eigen::Index>(e)];
-    }
-    Eigen::MatrixXd Hfd(nv, nv);
-    for (int c = 0; c < nv; ++c) {
-      const double step = 1e-6 * std::max(1.0, std::abs(xb[c]));
-      Eigen::VectorXd xp = xb, xm = xb;
-      xp[c] += step;
-      xm[c] -= step;
-      b->jacobian(xp, g, J);
-      const Eigen::VectorXd gp = J.transpose() * w;
-      b->jacobian(xm, g, J);
-      Hfd.col(c) = (gp - J.transpose() * w) / (2 * step);
-    }
-    const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
-    EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-5 * scale) << b->name();
-    if (!pattern.empty()) with_hessian.insert(b->name().substr(0, b->name().find('[')));
+  for (double smoothing : {0.0, 0.1}) {  // the CoT's split powers, and its smoothed form
+    HzdConfig config = smallConfig();
+    config.cot_smoothing = smoothing;
+    const GaitProblem p(adam(), config, 0.2);
+    const Eigen::VectorXd x = perturbedGuess(p, 7);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> uni(-1, 1);
+    std::vector<const Block*> blocks;
+    for (const auto& b : p.constraints()) blocks.push_back(b.get());
+    for (const auto& b : p.costs()) blocks.push_back(b.get());
+    for (const Block* b : blocks) {
+      const Eigen::VectorXd xb = b->gather(x);
+      const int nv = static_cast<int>(xb.size());
+      Eigen::VectorXd w(b->rows());
+      for (int r = 0; r < w.size(); ++r) w[r] = uni(rng);
+      Eigen::VectorXd g, h;
+      Eigen::MatrixXd J;
+      b->hessian(xb, w, h);
+      const auto& pattern = b->structure().hessian;
+      ASSERT_EQ(h.size(), static_cast<Eigen::Index>(pattern.size())) << b->name();
+      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nv, nv);
+      for (size_t e = 0; e < pattern.size(); ++e) {
+        H(pattern[e].first, pattern[e].second) += h[static_cast<Eigen::Index>(e)];
+        if (pattern[e].first != pattern[e].second) H(pattern[e].second, pattern[e].first) += h[static_cast<Eigen::Index>(e)];
+      }
+      Eigen::MatrixXd Hfd(nv, nv);
+      for (int c = 0; c < nv; ++c) {
+        const double step = 1e-6 * std::max(1.0, std::abs(xb[c]));
+        Eigen::VectorXd xp = xb, xm = xb;
+        xp[c] += step;
+        xm[c] -= step;
+        b->jacobian(xp, g, J);
+        const Eigen::VectorXd gp = J.transpose() * w;
+        b->jacobian(xm, g, J);
+        Hfd.col(c) = (gp - J.transpose() * w) / (2 * step);
+      }
+      const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
+      EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-5 * scale) << b->name();
+      if (!pattern.empty()) with_hessian.insert(b->name().substr(0, b->name().find('[')));
 
-    b->jacobian(xb, g, J);
-    Eigen::MatrixXd outside = J;
-    for (const auto& [r, c] : b->structure().jacobian) outside(r, c) = 0;
-    EXPECT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << b->name() << ": a Jacobian non-zero outside the pattern";
+      b->jacobian(xb, g, J);
+      Eigen::MatrixXd outside = J;
+      for (const auto& [r, c] : b->structure().jacobian) outside(r, c) = 0;
+      EXPECT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << b->name() << ": a Jacobian non-zero outside the pattern";
+    }
   }
   // The non-linear kinds were covered; the linear ones (collocation, friction, swing
   // progress) have no Hessian entries.
-  for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "swing_foot", "com_tracking",
-                        "impact", "relabel", "touchdown", "hlip_pre_impact", "touchdown_approach", "shin", "cost",
-                        "posture"}) {
+  for (const char* k : {"dynamics", "stance_acceleration", "outputs", "output_dynamics", "power_split", "swing_foot",
+                        "com_tracking", "impact", "relabel", "touchdown", "hlip_pre_impact", "touchdown_approach",
+                        "shin", "cost", "posture"}) {
     EXPECT_TRUE(with_hessian.count(k)) << "no Hessian entries in blocks of kind " << k;
   }
   for (const char* k : {"collocation", "friction", "impulse_friction", "swing_progress"}) {
