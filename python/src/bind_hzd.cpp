@@ -35,6 +35,7 @@ void bindHzd(py::module_& m) {
       .def_readwrite("max_iterations", &HzdConfig::max_iterations)
       .def_readwrite("tolerance", &HzdConfig::tolerance)
       .def_readwrite("max_seconds", &HzdConfig::max_seconds)
+      .def_readwrite("cot_smoothing", &HzdConfig::cot_smoothing)
       .def_readwrite("warm_mu_init", &HzdConfig::warm_mu_init)
       .def_readwrite("init_mu_init", &HzdConfig::init_mu_init)
       .def_readwrite("warm_mu_strategy", &HzdConfig::warm_mu_strategy)
