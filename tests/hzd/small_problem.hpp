@@ -1,8 +1,13 @@
 // Test fixtures of the gait NLP tests: the bundled ADAM as a Biped (loaded once) and the
-// smallest options (2 Hermite-Simpson intervals, degree-3 Béziers) for derivative checks.
+// smallest options (2 Hermite-Simpson intervals, degree-3 Béziers) for derivative checks,
+// and the perturbed initial guess they are checked at.
 #pragma once
 
+#include <random>
+
 #include "hzdhlip/hzd/config.hpp"
+#include "hzdhlip/hzd/initial_guess.hpp"
+#include "hzdhlip/hzd/problem.hpp"
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzdhlip/model/robot_config.hpp"
 
@@ -26,6 +31,15 @@ inline HzdConfig smallConfig() {
   c.torso_pitch_max = 0.3;
   c.weight_posture = 0.1;
   return c;
+}
+
+// The initial guess perturbed by 2 % of each variable's typical magnitude.
+inline Eigen::VectorXd perturbedGuess(const GaitProblem& p, unsigned seed) {
+  Eigen::VectorXd x = kinematicGuess(p);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
+  return x;
 }
 
 }  // namespace hzdhlip::hzd::fixtures

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <set>
 
 #include "hzdhlip/hzd/config.hpp"
@@ -16,6 +15,7 @@
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzd/small_problem.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/central_differences.hpp"
 #include "support/expect_input_error.hpp"
 
 namespace hzdhlip::hzd {
@@ -61,33 +61,27 @@ TEST(HzdDerivatives, EveryBlockMatchesFiniteDifferences) {
     HzdConfig config = smallConfig();
     config.cot_smoothing = smoothing;
     const GaitProblem p(adam(), config, 0.2);
-    Eigen::VectorXd x = kinematicGuess(p);
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> uni(-1, 1);
-    for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
+    const Eigen::VectorXd x = fixtures::perturbedGuess(p, 7);
 
     std::vector<const Block*> blocks;
     for (const auto& b : p.constraints()) blocks.push_back(b.get());
     for (const auto& b : p.costs()) blocks.push_back(b.get());
     for (const Block* b : blocks) {
       const Eigen::VectorXd xb = b->gather(x);
-      Eigen::VectorXd g, g0, gp, gm;
+      Eigen::VectorXd g, g0;
       Eigen::MatrixXd J;
       b->jacobian(xb, g, J);
       b->value(xb, g0);
       ASSERT_EQ(J.rows(), b->rows()) << b->name();
       ASSERT_EQ(J.cols(), static_cast<int>(xb.size())) << b->name();
       EXPECT_LE((g - g0).cwiseAbs().maxCoeff(), 1e-12) << b->name() << ": AD value differs from the double value";
-      Eigen::MatrixXd Jfd(J.rows(), J.cols());
-      for (int c = 0; c < xb.size(); ++c) {
-        const double h = 1e-6 * std::max(1.0, std::abs(xb[c]));
-        Eigen::VectorXd xp = xb, xm = xb;
-        xp[c] += h;
-        xm[c] -= h;
-        b->value(xp, gp);
-        b->value(xm, gm);
-        Jfd.col(c) = (gp - gm) / (2 * h);
-      }
+      const Eigen::MatrixXd Jfd = testing::centralDifferences(
+          [&](const Eigen::VectorXd& xv) {
+            Eigen::VectorXd gv;
+            b->value(xv, gv);
+            return gv;
+          },
+          xb);
       const double scale = std::max(1.0, Jfd.cwiseAbs().maxCoeff());
       EXPECT_LE((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * scale) << b->name();
       kinds.insert(b->name().substr(0, b->name().find('[')));

@@ -13,6 +13,7 @@
 #include "hzdhlip/hzd/problem.hpp"
 #include "hzdhlip/hzd/robot.hpp"
 #include "hzd/small_problem.hpp"
+#include "support/central_differences.hpp"
 #include "support/expect_input_error.hpp"
 #include "support/robot_variants.hpp"
 
@@ -20,16 +21,8 @@ namespace hzdhlip::hzd {
 namespace {
 
 using fixtures::adam;
+using fixtures::perturbedGuess;
 using fixtures::smallConfig;
-
-// The initial guess perturbed by 2 % of each variable's typical magnitude.
-Eigen::VectorXd perturbedGuess(const GaitProblem& p, unsigned seed) {
-  Eigen::VectorXd x = kinematicGuess(p);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> uni(-1, 1);
-  for (int i = 0; i < x.size(); ++i) x[i] += 0.02 * uni(rng) * p.typical()[i];
-  return x;
-}
 
 // Every block: Σ w_r ∇²g_r from the tape = central differences of wᵀJ (J exact), at random
 // weights; entries outside the block's derived Hessian pattern are zero; the Jacobian's
@@ -61,17 +54,12 @@ TEST(HzdDerivatives, EveryBlockHessianMatchesFiniteDifferencesOfItsJacobian) {
         H(pattern[e].first, pattern[e].second) += h[static_cast<Eigen::Index>(e)];
         if (pattern[e].first != pattern[e].second) H(pattern[e].second, pattern[e].first) += h[static_cast<Eigen::Index>(e)];
       }
-      Eigen::MatrixXd Hfd(nv, nv);
-      for (int c = 0; c < nv; ++c) {
-        const double step = 1e-6 * std::max(1.0, std::abs(xb[c]));
-        Eigen::VectorXd xp = xb, xm = xb;
-        xp[c] += step;
-        xm[c] -= step;
-        b->jacobian(xp, g, J);
-        const Eigen::VectorXd gp = J.transpose() * w;
-        b->jacobian(xm, g, J);
-        Hfd.col(c) = (gp - J.transpose() * w) / (2 * step);
-      }
+      const Eigen::MatrixXd Hfd = testing::centralDifferences(
+          [&](const Eigen::VectorXd& xv) -> Eigen::VectorXd {
+            b->jacobian(xv, g, J);
+            return J.transpose() * w;
+          },
+          xb);
       const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
       EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-5 * scale) << b->name();
       if (!pattern.empty()) with_hessian.insert(b->name().substr(0, b->name().find('[')));
@@ -129,17 +117,11 @@ void expectAssembledDerivativesMatchFiniteDifferences(const Biped& biped, const 
     ASSERT_TRUE(nlp.eval_grad_f(n, x.data(), true, grad.data()));
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
     for (int e = 0; e < nj; ++e) J(jr[e], jc[e]) += jv[e];
-    // Central differences of eval_g and eval_f, column by column.
-    Eigen::MatrixXd Jfd(m, n);
-    Eigen::VectorXd gfd(n);
-    for (int c = 0; c < n; ++c) {
-      const double step = 1e-6 * std::max(1.0, std::abs(x[c]));
-      Eigen::VectorXd xp = x, xm = x;
-      xp[c] += step;
-      xm[c] -= step;
-      Jfd.col(c) = (evalG(xp) - evalG(xm)) / (2 * step);
-      gfd[c] = (evalF(xp) - evalF(xm)) / (2 * step);
-    }
+    // Central differences of eval_g and eval_f.
+    const Eigen::MatrixXd Jfd = testing::centralDifferences(evalG, x);
+    const Eigen::VectorXd gfd =
+        testing::centralDifferences([&](const Eigen::VectorXd& xv) { return Eigen::VectorXd::Constant(1, evalF(xv)); }, x)
+            .transpose();
     for (int r = 0; r < m; ++r) {
       const double scale = std::max(1.0, Jfd.row(r).cwiseAbs().maxCoeff());
       EXPECT_LE((J.row(r) - Jfd.row(r)).cwiseAbs().maxCoeff(), 1e-6 * scale) << "eval_jac_g row " << r;
@@ -170,14 +152,7 @@ void expectAssembledDerivativesMatchFiniteDifferences(const Biped& biped, const 
       H(hr[e], hc[e]) += hv[e];
       if (hr[e] != hc[e]) H(hc[e], hr[e]) += hv[e];
     }
-    Eigen::MatrixXd Hfd(n, n);
-    for (int c = 0; c < n; ++c) {
-      const double step = 1e-6 * std::max(1.0, std::abs(x[c]));
-      Eigen::VectorXd xp = x, xm = x;
-      xp[c] += step;
-      xm[c] -= step;
-      Hfd.col(c) = (gradL(xp) - gradL(xm)) / (2 * step);
-    }
+    const Eigen::MatrixXd Hfd = testing::centralDifferences(gradL, x);
     const double hscale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
     EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-5 * hscale) << "eval_h";
     // Nothing outside the pattern: the finite differences vanish off the global pattern.
