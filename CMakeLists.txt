@@ -159,6 +159,10 @@ if(HZDHLIP_BUILD_TESTS)
   endif()
   gtest_discover_tests(hzdhlip_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ${test_env})
   add_subdirectory(tests/slurm)  # a real single-node Slurm cluster (tests/slurm/CMakeLists.txt)
+  # The analysis scripts' tests (pytest on logs with known answers).
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME Scripts.StepToStep
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts)
 endif()
 
 # Examples: small programs that use the library directly; each also runs as a test.

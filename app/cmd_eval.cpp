@@ -3,12 +3,13 @@
 //
 //   hzdhlip eval SWEEP.yaml [--jobs N] [--out TABLE.csv] [--json] [--library FILE] ...
 //                [--runs-out RUNS.jsonl [--resume]] [--run-timeout S] [--shard K/N]
-//                [--plots DIR] [--slurm DIR [--array-size N] [--partition P] [--submit]]
+//                [--plots DIR] [--logs DIR] [--slurm DIR [--array-size N] [--partition P] [--submit]]
 //   hzdhlip eval merge SWEEP.yaml PART.jsonl... [--out TABLE.csv] [--json] [--plots DIR]
 //
 // Prints a table of success rate and recovery steps per cell; --out writes it as CSV. The
 // table is computed from the per-run records (eval/run_record.hpp), which --runs-out also
-// writes as the runs finish. Cluster use: docs/cluster.md.
+// writes as the runs finish; --logs DIR keeps each run's CSV log (as sim --log writes it).
+// Cluster use: docs/cluster.md.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -88,7 +89,7 @@ int reportTable(const std::string& sweep_file, const SweepRuns& runs, const std:
 }
 
 struct EvalOpts {
-  std::string sweep, runs_out, shard, slurm, partition, time_limit;
+  std::string sweep, runs_out, shard, slurm, partition, time_limit, logs;
   TableOptions table;
   SetupOptions setup;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -115,6 +116,7 @@ int writeSlurm(const EvalOpts& o, const SweepRuns& runs) {
   add("--model", o.setup.model);
   add("--robot", o.setup.robot);
   add("--controller", o.setup.controller);
+  add("--logs", o.logs);
   if (o.run_timeout > 0) setup += " --run-timeout " + std::to_string(o.run_timeout);
   const std::string runs_dir = eval::shellQuote((dir / "runs").string());
   eval::SlurmStage array{"sweep", shards,
@@ -157,6 +159,7 @@ int runEval(const EvalOpts& o) {
   if (o.sweep.empty()) throw InputError("eval: expected a sweep file (or 'eval merge SWEEP PART.jsonl...')");
   requireInputFile("", o.sweep);
   requireOutputFile("--out", o.table.out);
+  requireOutputDir("--logs", o.logs);
   const SweepRuns runs = loadRuns(o.sweep);
   if (!o.slurm.empty()) return writeSlurm(o, runs);
   if (o.submit || o.array_size > 0 || !o.partition.empty()) {
@@ -199,6 +202,7 @@ int runEval(const EvalOpts& o) {
   std::vector<eval::RunSpec> todo_specs;
   for (const size_t i : todo) todo_specs.push_back(runs.specs[i]);
   if (!todo_specs.empty()) {
+    if (!o.logs.empty()) fs::create_directories(o.logs);
     const sim::SimSetup setup = loadSetup(o.setup);
     // Every scenario's pushes are found in the model before any run.
     for (const auto& s : todo_specs) {
@@ -214,7 +218,12 @@ int runEval(const EvalOpts& o) {
       records.push_back(std::make_unique<eval::RunRecord>(eval::parseRecord(eval::toJsonLine(rec), "record")));
       sourced.push_back({records.back().get(), (o.runs_out.empty() ? "run" : o.runs_out) + " (this run)"});
     };
-    eval::runAll(todo_specs, [&](const eval::RunSpec& s) { return eval::simulateRun(setup, s); }, ro);
+    eval::runAll(
+        todo_specs,
+        [&](const eval::RunSpec& s) {
+          return eval::simulateRun(setup, s, o.logs.empty() ? fs::path{} : fs::path(o.logs) / eval::runLogName(s));
+        },
+        ro);
     match = eval::matchRecords(runs.specs, sourced);
   }
   nlohmann::json extra;
@@ -268,6 +277,7 @@ RunFn setupEval(CLI::App& sub) {
       ->check(CLI::Range(0.0, 1e7));
   sub.add_option("--shard", o->shard, "Run only shard K of N (K = 0..N-1): runs K, K+N, K+2N, ...");
   sub.add_option("--plots", o->table.plots, "Draw the success map, recovery steps and fall reasons into DIR");
+  sub.add_option("--logs", o->logs, "Write each run's CSV log (as sim --log) into DIR as cell<C>_repeat<R>.csv");
   sub.add_option("--slurm", o->slurm, "Write a Slurm job array over shards and a merge job into DIR");
   sub.add_option("--array-size", o->array_size, "--slurm: number of shards / array tasks (default: min(runs, 100))")
       ->check(CLI::Range(1, 100000));

@@ -24,6 +24,7 @@
 namespace hzdhlip {
 namespace {
 
+using testing::readAll;
 using testing::runTool;
 
 TEST(CliEval, ShortSweepGivesATablePerCell) {
@@ -110,10 +111,38 @@ seed: 7
   EXPECT_GT(r["final_x"].get<double>(), 1.2);  // it walked onto the pile
 }
 
+TEST(CliEval, EachRunsLogIsTheLogOfItsSimulation) {
+  const std::string dir = ::testing::TempDir() + "/eval_logs";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/scenario.yaml") << "duration: 1.5\ncommand: [[0, 0, 0, 0]]\n"
+                                          "pushes: [{t: 0.7, force: [0, 40, 0], duration: 0.1}]\n";
+  std::ofstream(dir + "/sweep.yaml") << "scenario: scenario.yaml\naxes:\n"
+                                       "  - {name: fy, key: pushes.0.force.1, values: [40, -40]}\n";
+  std::ofstream(dir + "/scenario_b.yaml") << "duration: 1.5\ncommand: [[0, 0, 0, 0]]\n"
+                                            "pushes: [{t: 0.7, force: [0, -40, 0], duration: 0.1}]\n";
+  const auto sim = runTool("sim " + dir + "/scenario_b.yaml --log " + dir + "/sim.csv -q");
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const auto ev = runTool("eval " + dir + "/sweep.yaml --jobs 2 --logs " + dir + "/logs --json");
+  ASSERT_EQ(ev.code, 0) << ev.err;
+  // Cell 1 (fy = -40) is scenario_b: the same log, byte for byte; cell 0 another one.
+  const std::string cell1 = readAll(dir + "/logs/cell001_repeat0.csv");
+  ASSERT_FALSE(cell1.empty());
+  EXPECT_EQ(cell1, readAll(dir + "/sim.csv"));
+  const std::string cell0 = readAll(dir + "/logs/cell000_repeat0.csv");
+  EXPECT_EQ(cell0.substr(0, cell0.find('\n')), cell1.substr(0, cell1.find('\n')));  // the same columns
+  EXPECT_NE(cell0, cell1);
+  // A --logs that cannot be a directory: exit 2 naming it, no run.
+  std::ofstream(dir + "/file") << "x";
+  const auto bad = runTool("eval " + dir + "/sweep.yaml --logs " + dir + "/file/logs --json");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--logs"), std::string::npos) << bad.err;
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+}
+
 // ---------------------------------------------------------------------------------------
 // Per-run records, shards and merge, resume, figures, Slurm scripts.
 
-using testing::readAll;
 
 int countLines(const std::string& path) {
   std::ifstream f(path);

@@ -24,8 +24,16 @@ RunOutcome outcomeOf(const sim::SimResult& r) {
   return out;
 }
 
-RunOutcome simulateRun(const sim::SimSetup& setup, const RunSpec& spec) {
-  return outcomeOf(sim::simulate(setup, sim::parseScenario(spec.scenario_yaml, spec.scenario_name)));
+RunOutcome simulateRun(const sim::SimSetup& setup, const RunSpec& spec, const std::filesystem::path& log) {
+  sim::SimOptions options;
+  options.log = log;
+  return outcomeOf(sim::simulate(setup, sim::parseScenario(spec.scenario_yaml, spec.scenario_name), options));
+}
+
+std::string runLogName(const RunSpec& spec) {
+  std::string cell = std::to_string(spec.cell);
+  if (cell.size() < 3) cell.insert(0, 3 - cell.size(), '0');
+  return "cell" + cell + "_repeat" + std::to_string(spec.repeat) + ".csv";
 }
 
 }  // namespace hzdhlip::eval

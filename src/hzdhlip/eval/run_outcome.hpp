@@ -3,6 +3,9 @@
 // `eval` command and the Python binding share.
 #pragma once
 
+#include <filesystem>
+#include <string>
+
 #include "hzdhlip/eval/sweep.hpp"
 #include "hzdhlip/sim/simulator.hpp"
 
@@ -11,6 +14,10 @@ namespace hzdhlip::eval {
 RunOutcome outcomeOf(const sim::SimResult& result);
 
 // Parse the run's scenario and simulate it with `setup`: the outcome of one sweep run.
-RunOutcome simulateRun(const sim::SimSetup& setup, const RunSpec& spec);
+// `log`: the run's CSV log (sim --log) is written there (empty: none).
+RunOutcome simulateRun(const sim::SimSetup& setup, const RunSpec& spec, const std::filesystem::path& log = {});
+
+// The file name of a run's log in `eval --logs DIR`: cell<C>_repeat<R>.csv, C zero-padded to 3.
+std::string runLogName(const RunSpec& spec);
 
 }  // namespace hzdhlip::eval
