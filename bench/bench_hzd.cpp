@@ -7,14 +7,18 @@
 // Counters: iterations (coarse_iterations and coarse_s of them in the coarse stage of a cold
 // start), cpu_s (process CPU time of the solve), eval_s (our evaluations), ipopt_s (the rest
 // of the wall time), eval_share, cost; solveColdRange: max_s, median_s and within_5s over
-// the cold solves of -0.5 ... 1.2 m/s. "Coarse" is the test configuration
+// the cold solves of -0.5 ... 1.2 m/s; evaluateByBlock: per kind of block (its name up to
+// '['), the milliseconds of one evaluation of all of them, Jacobian (jac_) and Hessian (hess_). "Coarse" is the test configuration
 // (4 intervals, degree 4); "Default" is data/hzd/default.yaml (10 intervals, degree 5).
 // Solves use the exact Hessian (the default); *Lbfgs the limited-memory quasi-Newton. Warm
 // solves start from the solved neighbour's primal and dual point (as `hzdhlip library`).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "hzdhlip/hzd/config.hpp"
@@ -136,7 +140,40 @@ void evaluateHessian(benchmark::State& st, bool coarse) {
   }
 }
 
+// Where one evaluation's time goes: every block's Jacobian and Hessian, timed by kind.
+void evaluateByBlock(benchmark::State& st, bool coarse) {
+  const HzdConfig c = config(coarse);
+  const GaitProblem p(adam(), c, 0.2);
+  const Eigen::VectorXd x = kinematicGuess(p);
+  Eigen::VectorXd g, h;
+  Eigen::MatrixXd J;
+  std::vector<const Block*> blocks;
+  for (const auto& b : p.constraints()) blocks.push_back(b.get());
+  for (const auto& b : p.costs()) blocks.push_back(b.get());
+  for (const Block* b : blocks) b->hessian(b->gather(x), Eigen::VectorXd::Ones(b->rows()), h);  // tapes
+  std::map<std::string, double> jac, hess;  // kind -> seconds
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : st) {
+    for (const Block* b : blocks) {
+      const std::string kind = b->name().substr(0, b->name().find('['));
+      const Eigen::VectorXd xb = b->gather(x), w = Eigen::VectorXd::Ones(b->rows());
+      const auto t0 = Clock::now();
+      b->jacobian(xb, g, J);
+      const auto t1 = Clock::now();
+      b->hessian(xb, w, h);
+      const auto t2 = Clock::now();
+      jac[kind] += std::chrono::duration<double>(t1 - t0).count();
+      hess[kind] += std::chrono::duration<double>(t2 - t1).count();
+    }
+    benchmark::DoNotOptimize(h.data());
+  }
+  const double n = static_cast<double>(st.iterations());
+  for (const auto& [kind, s] : jac) st.counters["jac_" + kind] = 1e3 * s / n;
+  for (const auto& [kind, s] : hess) st.counters["hess_" + kind] = 1e3 * s / n;
+}
+
 BENCHMARK_CAPTURE(evaluateJacobian, Coarse, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(evaluateByBlock, Default, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(evaluateJacobian, Default, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(evaluateHessian, Coarse, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(evaluateHessian, Default, false)->Unit(benchmark::kMillisecond);
