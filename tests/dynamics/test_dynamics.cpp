@@ -11,6 +11,7 @@
 #include "hzdhlip/dynamics/model.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
 #include "hzdhlip/util/error.hpp"
+#include "support/central_differences.hpp"
 #include "support/expect_input_error.hpp"
 
 namespace hzdhlip::dyn {
@@ -272,16 +273,13 @@ TEST_P(DynamicsTest, DerivativesMatchFiniteDifferences) {
     Eigen::VectorXd y0;
     f(x, y0);
     expectNear(y, y0, 1e-14, "AD value = double value");
-    Eigen::MatrixXd Jfd(y.size(), x.size());
-    const double h = 1e-6;
-    for (int k = 0; k < x.size(); ++k) {
-      Eigen::VectorXd xp = x, xm = x, yp, ym;
-      xp[k] += h;
-      xm[k] -= h;
-      f(xp, yp);
-      f(xm, ym);
-      Jfd.col(k) = (yp - ym) / (2 * h);
-    }
+    const Eigen::MatrixXd Jfd = testing::centralDifferences(
+        [&](const Eigen::VectorXd& xs) {
+          Eigen::VectorXd ys;
+          f(xs, ys);
+          return ys;
+        },
+        x);
     expectNear(J, Jfd, 1e-6, "Jacobian vs finite differences");
     // dID/dqdd is the mass matrix exactly.
     Data<double> data(model);

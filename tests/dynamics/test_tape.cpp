@@ -13,6 +13,7 @@
 #include "hzdhlip/dynamics/model.hpp"
 #include "hzdhlip/dynamics/tape.hpp"
 #include "hzdhlip/model/mujoco_model.hpp"
+#include "support/central_differences.hpp"
 
 namespace hzdhlip::dyn {
 namespace {
@@ -119,17 +120,14 @@ TEST_P(TapeDynamics, HessianMatchesFiniteDifferencesOfTheJacobian) {
   Eigen::MatrixXd H;
   t.hessian(x, w, H);
   // Central differences of wᵀJ, J exact (forward mode).
-  Eigen::MatrixXd Hfd(3 * n, 3 * n), J;
-  for (int c = 0; c < x.size(); ++c) {
-    const double h = 1e-5;
-    Eigen::VectorXd xp = x, xm = x, g;
-    xp[c] += h;
-    xm[c] -= h;
-    jacobian(f, xp, g, J);
-    const Eigen::VectorXd gp = J.transpose() * w;
-    jacobian(f, xm, g, J);
-    Hfd.col(c) = (gp - J.transpose() * w) / (2 * h);
-  }
+  const Eigen::MatrixXd Hfd = testing::centralDifferences(
+      [&](const Eigen::VectorXd& xs) {
+        Eigen::VectorXd g;
+        Eigen::MatrixXd J;
+        jacobian(f, xs, g, J);
+        return Eigen::VectorXd(J.transpose() * w);
+      },
+      x, 1e-5);
   const double scale = std::max(1.0, Hfd.cwiseAbs().maxCoeff());
   EXPECT_LE((H - Hfd).cwiseAbs().maxCoeff(), 1e-6 * scale) << GetParam().name;
   // The structure holds every non-zero (lower triangle; H is symmetric).
@@ -143,6 +141,7 @@ TEST_P(TapeDynamics, HessianMatchesFiniteDifferencesOfTheJacobian) {
   auto seeded = [&](int i) { return std::binary_search(seeds.begin(), seeds.end(), i); };
   for (const auto& [i, j] : t.hessianPattern()) EXPECT_TRUE(seeded(i) || seeded(j)) << i << ", " << j;
   // And every Jacobian non-zero is in the derived dependencies.
+  Eigen::MatrixXd J;
   jacobian(f, x, yd, J);
   // The tape's Jacobian equals forward mode, by reverse sweeps (all columns: 3n non-linear
   // inputs against n + 18 rows on ADAM) and by forward sweeps (the first 3 columns).
