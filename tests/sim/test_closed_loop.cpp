@@ -165,14 +165,13 @@ TEST(SimClosedLoop, LateralPushesAtFourPhasesBothDirections) {
   EXPECT_GE(within4, 6) << "of 8 pushes recovered within the paper's 4 steps";
 }
 
-// The sagittal reach (stepping.reach): the four sagittal 6 N s pushes of the held-out sweep
-// (data/sweeps/push_sagittal.yaml) that fell without it, each after a step longer than the
-// swing leg could reach (the IK's residual jumps, the torso pitches back at 5 rad/s, the
-// stance foot lifts). With the defaults none falls and each is recovered (measured 5, 4, 8
-// and 6 steps); with `stepping: {reach: 0}` at least two of them fall (measured four with
-// stepping.x_max 0.25, two with its default 0.3).
+// The sagittal reach (stepping.reach): four sagittal 6 N s pushes that fall without it, two
+// of the held-out sweep (data/sweeps/push_sagittal.yaml) and two of the choose sweep, each
+// after a step longer than the swing leg could reach (the torso comes down, or a shin meets
+// the floor). With the defaults none falls and each is recovered (measured 4, 8, 7 and 8
+// steps); with `stepping: {reach: 0}` at least three of them fall (measured four).
 TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
-  const std::pair<double, double> pushes[4] = {{60, 5.167}, {60, 5.229}, {-60, 5.021}, {-60, 5.042}};
+  const std::pair<double, double> pushes[4] = {{60, 5.208}, {-60, 5.229}, {60, 5.177}, {-60, 5.031}};
   int falls_without = 0;
   for (const auto& [fx, t] : pushes) {
     for (const bool reach : {true, false}) {
@@ -196,7 +195,7 @@ TEST(SimClosedLoop, SagittalPushesBeyondTheLegsReachAreCaught) {
       EXPECT_LE(r.pushes[0].recovery_steps, 10) << what;
     }
   }
-  EXPECT_GE(falls_without, 2) << "of the 4 pushes fell without the reach bound";
+  EXPECT_GE(falls_without, 3) << "of the 4 pushes fell without the reach bound";
 }
 
 // The stance leg's reach (docs/controller.md step 9): walking at 0.8 m/s, a 4 N s backward
@@ -225,6 +224,28 @@ TEST(SimClosedLoop, BackwardPushesAtSpeedKeepTheStanceFootDown) {
   }
 }
 
+// The swing hip yaw held at its touchdown value (docs/controller.md step 9): three 12 N s
+// lateral pushes (120 N x 0.1 s) of data/sweeps/push_lateral_12ns.yaml (held-out phases) at
+// which the robot fell while the swing leg turned along the gait's hip-yaw output (a shin on
+// the floor at t = 6.2 and 6.5 s, the torso low at 6.8 s) are survived and recovered.
+TEST(SimClosedLoop, SwingHipYawHeldSurvivesTwelveNewtonSecondPushes) {
+  const struct {
+    double fy, t;
+  } cases[3] = {{120, 5.189}, {120, 5.415}, {-120, 5.189}};
+  for (const auto& c : cases) {
+    Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
+    ASSERT_EQ(sc.pushes.size(), 1u);
+    sc.pushes[0].t = c.t;
+    sc.pushes[0].force = Eigen::Vector3d(0, c.fy, 0);
+    const SimResult r = simulate(setup(), sc);
+    const std::string what = "push fy = " + std::to_string(c.fy) + " N at t = " + std::to_string(c.t) + " s";
+    ASSERT_EQ(r.pushes.size(), 1u);
+    EXPECT_FALSE(r.fell) << what << ": " << r.fall_reason;
+    testing::expectPushReachedTheRobot(r.pushes[0], sc, what);
+    EXPECT_TRUE(r.pushes[0].recovered) << what;
+  }
+}
+
 // The capture plan (stepping.capture): three 6 N s lateral pushes, cells of
 // data/sweeps/push_lateral_choose.yaml where the plan changes the recovery. With the defaults
 // each is recovered within 3, 3 and 4 steps (measured 3, 3, 4); with `stepping: {capture: 0}`
@@ -233,7 +254,7 @@ TEST(SimClosedLoop, CapturePlanRecoversCrossingStepPushesSooner) {
   const struct {
     double fy, t;
     int with, without;  // at most / more than this many recovery steps
-  } cases[3] = {{60, 5.094, 3, 3}, {-60, 5.32, 3, 3}, {-60, 5.245, 4, 4}};
+  } cases[3] = {{60, 5.094, 3, 3}, {-60, 5.32, 3, 3}, {-60, 5.17, 4, 4}};
   for (const auto& c : cases) {
     for (const bool capture : {true, false}) {
       Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");

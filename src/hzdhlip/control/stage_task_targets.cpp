@@ -10,9 +10,9 @@
 //                 (stanceReachDrop)
 //   torso         roll, pitch, yaw = ψ_h + yaw(τ) (lateral angles mirrored in right stance)
 //   joint tasks   the gait's joint outputs (mirrored in right stance); the hip yaws turn:
-//                 the stance leg keeps its world yaw from touchdown, the swing leg
-//                 pre-rotates by half a step's turn; the arms swing against the torso's
-//                 yaw error (yaw.arm_gain).
+//                 the stance leg keeps its world yaw from touchdown, the swing leg holds
+//                 its output's touchdown value and pre-rotates by half a step's turn; the
+//                 arms swing against the torso's yaw error (yaw.arm_gain).
 #include <algorithm>
 #include <cmath>
 
@@ -134,8 +134,15 @@ void jointTasks(const ControllerModel& m, ControllerData& d, const RobotState& s
       v = d.stance_yaw_td - (d.st.heading - d.heading_td);
       vd = -yaw_rate;
     } else if (jt.role == 2) {
-      // Swing hip yaw: the swing leg's world yaw follows the heading, pre-rotated by half a
-      // step's turn, whatever the torso's yaw error.
+      // Swing hip yaw: held at the gait output's touchdown value over the whole swing (not
+      // swung along its trajectory: the swing leg turning about its hip yaw reacts on the
+      // torso's yaw, which point feet cannot resist; docs/results.md, "The swing hip yaw"),
+      // pre-rotated by half a step's turn, whatever the torso's yaw error.
+      if (jt.slot >= 0) {
+        const double sg = k.right ? m.joint_outs[jt.slot].sign_right : 1.0;
+        v = sg * d.out(kNumStd + jt.slot, 1.0);
+        vd = 0;
+      }
       v += tc * yaw_rate * T / 2;
       vd += tau < 1.0 ? yaw_rate / 2 : 0.0;
     }
