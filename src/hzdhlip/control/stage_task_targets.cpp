@@ -124,9 +124,11 @@ void jointTasks(const ControllerModel& m, ControllerData& d, const RobotState& s
     const auto& jt = tasks[i];
     double v = 0, vd = 0;
     if (jt.slot >= 0) {
+      // The gait's output; the swing hip yaw's held at its touchdown value (role 2, below).
       const double sg = k.right ? m.joint_outs[jt.slot].sign_right : 1.0;
-      v = sg * d.out(kNumStd + jt.slot, tc);
-      vd = sg * d.outDot(kNumStd + jt.slot, tc) / T;
+      const bool held = jt.role == 2;
+      v = sg * d.out(kNumStd + jt.slot, held ? 1.0 : tc);
+      vd = held ? 0.0 : sg * d.outDot(kNumStd + jt.slot, tc) / T;
     }
     if (jt.role == 1) {
       // Stance hip yaw: the stance leg keeps its world yaw from touchdown (its touchdown
@@ -138,11 +140,6 @@ void jointTasks(const ControllerModel& m, ControllerData& d, const RobotState& s
       // swung along its trajectory: the swing leg turning about its hip yaw reacts on the
       // torso's yaw, which point feet cannot resist; docs/results.md, "The swing hip yaw"),
       // pre-rotated by half a step's turn, whatever the torso's yaw error.
-      if (jt.slot >= 0) {
-        const double sg = k.right ? m.joint_outs[jt.slot].sign_right : 1.0;
-        v = sg * d.out(kNumStd + jt.slot, 1.0);
-        vd = 0;
-      }
       v += tc * yaw_rate * T / 2;
       vd += tau < 1.0 ? yaw_rate / 2 : 0.0;
     }
