@@ -230,6 +230,8 @@ TEST(HzdConfig, TerrainOptionsAreSubMapsOfTheirOwn) {
       {"touchdown_approach: 0.8\n", "key 'touchdown_approach'"},
       {"clearance_from: 0.7\nclearance_to: 0.3\n", "key 'clearance_to'"},
       {"torso_pitch_min: 0.3\ntorso_pitch_max: 0.2\n", "key 'torso_pitch_max'"},
+      {"hip_yaw_limit: 0\n", "key 'hip_yaw_limit'"},
+      {"torso_yaw_limit: -0.1\n", "key 'torso_yaw_limit'"},
       {"intervals: 10\nintervals: 12\n", "given twice"},
       {"coarse_intervals: 1\n", "key 'coarse_intervals'"},
       {"coarse_bezier_degree: 2\n", "key 'coarse_bezier_degree'"},

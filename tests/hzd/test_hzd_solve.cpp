@@ -242,6 +242,31 @@ TEST(HzdSolve, PhysicalBoundsHoldAtTheNodes) {
   }
 }
 
+// The shin's lean bound (measured in the world's sagittal plane) is met by a leg whose knee
+// bends forward: both hip yaws stay within ±hip_yaw_limit and the torso's yaw within
+// ±torso_yaw_limit at every node. Without those bounds the optimiser met the lean bound by
+// turning both legs 90° outward on their hip yaws (ADAM's MJCF range allows it), the knees
+// bending sideways, and by swinging the torso ±0.4 rad in yaw.
+TEST(HzdSolve, TheShinLeanBoundIsMetWithTheKneesForwardNotByTurningTheLegs) {
+  const Solved& s = solved();
+  HzdConfig c = coarseConfig();
+  c.shin = HzdConfig::ShinClearance{0.15, 0.8, 0.0};
+  ASSERT_DOUBLE_EQ(c.hip_yaw_limit, 0.2);
+  ASSERT_DOUBLE_EQ(c.torso_yaw_limit, 0.1);
+  const GaitProblem p(s.biped, c, kVx);
+  const GaitSolution sol = solveGait(p);
+  ASSERT_TRUE(sol.success) << sol.status;
+  const Gait g = toGait(p, sol);
+  const Biped& b = s.biped;
+  ASSERT_EQ(b.stance_chain.size(), 4u);
+  for (int k = 0; k < g.q.rows(); ++k) {
+    for (int j : {b.stance_chain.front(), b.swing_chain.front()}) {
+      EXPECT_LE(std::abs(g.q(k, j)), c.hip_yaw_limit + 1e-8) << "node " << k << ", coordinate " << j;
+    }
+    EXPECT_LE(std::abs(g.q(k, b.base + 5)), c.torso_yaw_limit + 1e-8) << "node " << k;
+  }
+}
+
 // (f) The cost of transport charges the absolute joint powers exactly: at the solution the
 // split powers satisfy w⁺ − w⁻ = u ω and one of each pair is (up to the final barrier
 // parameter) zero, so the problem's cost equals the torque and CoT integrals recomputed here

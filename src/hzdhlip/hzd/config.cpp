@@ -86,6 +86,8 @@ const Schema<C>& hzdSchema() {
              optionalMap(&C::shin, shinSchema()));
     c.number("torso_pitch_min", &C::torso_pitch_min, Range::between(-1.5, 1.5), "rad", "torso pitch at least this at every node (and ≥ −base_tilt_limit)");
     c.number("torso_pitch_max", &C::torso_pitch_max, Range::between(-1.5, 1.5), "rad", "torso pitch at most this at every node (and ≤ base_tilt_limit)");
+    c.number("torso_yaw_limit", &C::torso_yaw_limit, kPositive, "rad", "torso yaw within ± this at every node (and ≤ base_tilt_limit): point feet cannot hold a torso that swings in yaw");
+    c.number("hip_yaw_limit", &C::hip_yaw_limit, kPositive, "rad", "legs of four joints: both hip yaws within ± this at every node (and the MJCF range): the knee bends forward, not sideways");
     // H-LIP constraints
     c.number("com_height_tolerance", &C::com_height_tolerance, kPositive, "m", "COM height within z0 ± this at every node");
     c.number("com_flow_tolerance", &C::com_flow_tolerance, kPositive, "m", "COM x, y within ± this of the H-LIP flow at every node");

@@ -63,6 +63,15 @@ struct HzdConfig {
   std::optional<ShinClearance> shin;
   // Torso pitch bounds at every node (within ±base_tilt_limit) [rad].
   double torso_pitch_min = -0.5, torso_pitch_max = 0.5;
+  // Legs of four joints: both hip yaws within ± this at every node (and within the MJCF
+  // range) [rad]. ADAM's MJCF range lets a hip yaw turn its leg 90° outward, so that the knee
+  // bends sideways; the shin's lean bound (measured in the sagittal plane) is then met by a
+  // leg turned sideways instead of by a leg that keeps its shin upright.
+  double hip_yaw_limit = 0.2;
+  // Torso yaw within ± this at every node (and ±base_tilt_limit) [rad]: point feet cannot
+  // hold a torso that swings in yaw, and the shin's lean bound is otherwise met by a torso
+  // turned away from the heading.
+  double torso_yaw_limit = 0.1;
 
   // ---- HLIP constraints
   double com_height_tolerance = 0.01;  // |c_z − z0| <= this at every node [m]

@@ -73,6 +73,15 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
     // Torso pitch within its own range as well.
     x_lower_[L.q(k) + biped.base + 4] = std::max(-config.base_tilt_limit, config.torso_pitch_min);
     x_upper_[L.q(k) + biped.base + 4] = std::min(config.base_tilt_limit, config.torso_pitch_max);
+    x_lower_[L.q(k) + biped.base + 5] = std::max(-config.base_tilt_limit, -config.torso_yaw_limit);
+    x_upper_[L.q(k) + biped.base + 5] = std::min(config.base_tilt_limit, config.torso_yaw_limit);
+    // Hip yaws (the first joint of a leg of four) within ±hip_yaw_limit.
+    if (biped.stance_chain.size() == 4) {
+      for (int j : {biped.stance_chain.front(), biped.swing_chain.front()}) {
+        x_lower_[L.q(k) + j] = std::max(biped.q_lower[j], -config.hip_yaw_limit);
+        x_upper_[L.q(k) + j] = std::min(biped.q_upper[j], config.hip_yaw_limit);
+      }
+    }
     for (int i = 0; i < nu; ++i) {
       x_lower_[L.u(k) + i] = -u_max_[i];
       x_upper_[L.u(k) + i] = u_max_[i];
