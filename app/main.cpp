@@ -36,9 +36,16 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const CommandSpec& a, const CommandSpec& b) { return a.name < b.name; });
   std::vector<std::pair<CLI::App*, RunFn>> runs;
-  for (const auto& spec : registry) {
-    CLI::App* sub = app.add_subcommand(spec.name, spec.description);
-    runs.emplace_back(sub, spec.setup(*sub));
+  // Setting up a subcommand may look for the bundled data (its defaults): a tool whose data
+  // cannot be found says so, once, like any other bad input.
+  try {
+    for (const auto& spec : registry) {
+      CLI::App* sub = app.add_subcommand(spec.name, spec.description);
+      runs.emplace_back(sub, spec.setup(*sub));
+    }
+  } catch (const hzdhlip::InputError& e) {
+    std::cerr << "hzdhlip: error: " << e.what() << "\n";
+    return kExitBadInput;
   }
 
   // The first word that is not a flag must name a subcommand.

@@ -8,7 +8,9 @@
 // readers are in kReaderProbes; kOpenProbes holds the probes not fixed yet (DISABLED_).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <dirent.h>
 #include <filesystem>
@@ -243,6 +245,39 @@ std::vector<int> processesMentioning(const std::string& needle) {
     if (cmd.find(needle) != std::string::npos && cmd.find("hzdhlip") != std::string::npos) pids.push_back(std::stoi(name));
   }
   return pids;
+}
+
+// A tool moved away from its bundled data (copied without share/hzdhlip, HZDHLIP_DATA unset):
+// every command, --help included, gives one error line naming HZDHLIP_DATA and exit 2, not
+// an abort while the subcommands are set up.
+TEST(CliHostile, AToolWithoutItsDataSaysSoOnce) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "hostile-no-data";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  fs::create_directories(dir / "lib");
+  const fs::path tool = fs::path(HZDHLIP_CLI);
+  fs::copy_file(tool, dir / "bin" / "hzdhlip");
+  // A shared build: the tool's libraries (found by its run path) copied beside, and loaded
+  // from there; the data is looked for next to them.
+  if (fs::is_directory(tool.parent_path() / "lib")) {
+    for (const auto& e : fs::directory_iterator(tool.parent_path() / "lib")) {
+      if (e.path().filename().string().find(".so") != std::string::npos) {
+        fs::copy(e.path(), dir / "lib" / e.path().filename(), fs::copy_options::copy_symlinks);
+      }
+    }
+  }
+  for (const std::string args : {"sim --help", "model", "sim data/scenarios/walk_in_place.yaml --json"}) {
+    const std::string err = (dir / "err.txt").string(), out = (dir / "out.txt").string();
+    const std::string cmd = "cd '" + dir.string() + "' && env -u HZDHLIP_DATA LD_LIBRARY_PATH='" + (dir / "lib").string() +
+                            "' ./bin/hzdhlip " + args + " >'" + out + "' 2>'" + err + "'";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << args;
+    const std::string e = readAll(err);
+    EXPECT_EQ(WEXITSTATUS(status), 2) << args << ": " << e;
+    EXPECT_NE(e.find("HZDHLIP_DATA"), std::string::npos) << args << ": " << e;
+    EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << args << ": " << e;
+    EXPECT_TRUE(readAll(out).empty()) << args;
+  }
 }
 
 TEST(CliHostileEval, KillingTheParentEndsItsWorkers) {
