@@ -81,6 +81,29 @@ void setIpoptOptions(Ipopt::IpoptApplication& app, const std::map<std::string, s
   }
 }
 
+// The split powers w⁺, w⁻ >= 0 of a primal-dual warm start, put on the central path of the
+// barrier parameter mu: at the neighbour's solution one of each pair sits on its bound with a
+// multiplier z, and w z = mu asks for w = mu / z, not the 1e-6 of the bound push. The same
+// shift s = mu / z of the pair's bound one added to both keeps w⁺ − w⁻ (the power, a
+// constraint row) as it is; the other's multiplier becomes mu / w.
+void centreSplitPowers(const GaitProblem& p, double mu, Eigen::VectorXd& x, Multipliers& m) {
+  const VariableLayout& L = p.layout();
+  if (L.power_slacks == 0) return;
+  for (int k = 0; k < L.nodes(); ++k) {
+    for (int i = 0; i < L.power_slacks; ++i) {
+      const int a = L.powerPlus(k) + i, b = L.powerMinus(k) + i;
+      const bool a_bound = m.z_lower[a] >= m.z_lower[b];
+      const int on = a_bound ? a : b, off = a_bound ? b : a;
+      const double z = std::max(m.z_lower[on], 1e-12);
+      const double shift = std::max(mu / z - std::min(x[a], x[b]), 0.0);
+      x[a] += shift;
+      x[b] += shift;
+      m.z_lower[on] = mu / x[on];
+      m.z_lower[off] = mu / x[off];
+    }
+  }
+}
+
 // One IPOPT solve of p from o's start (a warm start, a gait file, or the kinematic guess).
 GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
   const HzdConfig& c = p.config();
@@ -110,13 +133,18 @@ GaitSolution solveOnce(const GaitProblem& p, const SolveOptions& o) {
     }
     return true;
   };
-  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(p, x0, cb);
   const Multipliers* duals = o.warm_start ? o.warm_multipliers : nullptr;
   if (duals && (duals->z_lower.size() != p.layout().size() || duals->z_upper.size() != p.layout().size() ||
                 duals->constraints.size() != p.rows())) {
     duals = nullptr;  // of another layout: a primal warm start only
   }
-  if (duals) nlp->setStartingMultipliers(duals->z_lower, duals->z_upper, duals->constraints);
+  Multipliers start_duals;
+  if (duals) {
+    start_duals = *duals;
+    centreSplitPowers(p, c.warm_mu_init, x0, start_duals);
+  }
+  Ipopt::SmartPtr<GaitNlp> nlp = new GaitNlp(p, x0, cb);
+  if (duals) nlp->setStartingMultipliers(start_duals.z_lower, start_duals.z_upper, start_duals.constraints);
 
   // No console journal: stdout stays clean for --json. IPOPT's own log, if asked for, to stderr.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
