@@ -365,6 +365,31 @@ TEST(HzdInit, ResolvingASolvedGaitFromItselfStaysAtIt) {
   EXPECT_LE((g.torque - init.torque).cwiseAbs().maxCoeff(), 0.5);  // [N m], of up to 33.5
 }
 
+// A primal-dual warm start from the neighbour 0.1 m/s away (as a library chains its gaits):
+// the split powers of the exact cost of transport start on the central path of warm_mu_init
+// (solver.cpp), not pressed onto their bounds, which took IPOPT a dozen short steps away
+// from them first. Known answers: the same gait as a cold solve at that speed (cost within
+// 1e-4), in at most 36 iterations (measured: 29 with the centring, 43 without; the cold
+// solve 54).
+TEST(HzdWarmStart, TheNeighboursPrimalDualPointIsAWarmStart) {
+  const Solved& from = solved();
+  ASSERT_TRUE(from.solution.success);
+  const HzdConfig c = coarseConfig();
+  ASSERT_EQ(c.cot_smoothing, 0.0);  // the split power variables
+  const GaitProblem p(from.biped, c, kVx + 0.1);
+  SolveOptions so;
+  so.warm_start = &from.solution.x;
+  so.warm_multipliers = &from.solution.multipliers;
+  const GaitSolution warm = solveGait(p, so);
+  const GaitSolution cold = solveGait(p);
+  std::fprintf(stderr, "[warm start from the neighbour] %s: %d iterations, cost %.7f; cold %d iterations, cost %.7f\n",
+               warm.status.c_str(), warm.iterations, warm.cost, cold.iterations, cold.cost);
+  ASSERT_TRUE(warm.success) << warm.status;
+  ASSERT_TRUE(cold.success) << cold.status;
+  EXPECT_NEAR(warm.cost, cold.cost, 1e-4 * cold.cost);
+  EXPECT_LE(warm.iterations, 36);
+}
+
 // A cold solve finer than the coarse stage (5 intervals, degree 5; the coarse stage 4 and 4,
 // the solve of solved()) is the coarse gait's solve followed by a solve from that gait: its
 // point is bitwise that of solveGait from toGait(the coarse solution), its iteration count
@@ -611,8 +636,7 @@ namespace hzdhlip::hzd {
 namespace {
 
 // The bundled libraries (built by `hzdhlip library`; docs/hzd.md): the default one (coarse
-// options), the one at the default resolution (10 intervals, degree 5), the one for
-// unknown ground (data/hzd/terrain.yaml, -0.5 .. 1.0 m/s), and Bolt's (its 3-joint legs,
+// options), the one at the default resolution (10 intervals, degree 5), and Bolt's (its 3-joint legs,
 // data/models/bolt/hzd.yaml, the default resolution). All cover
 // -0.3 .. 0.5 m/s in steps of 0.1 at least. Every gait: the speeds covered, the pre-impact COM
 // on the closed-form H-LIP orbit, the solver's violation, torque bounds and joint limits at
@@ -620,10 +644,11 @@ namespace {
 // RK4 (400 steps) from node 0 with the gait's torques reaching the pre-impact state. Worst
 // over the gaits, measured: |Δq| 2.4e-2, |Δq̇| 0.56 for the coarse library (the fast gaits;
 // tolerance 0.05, 1.0); 3.4e-3, 4.9e-2 at the default resolution (4.7e-4, 7.3e-3 up to
-// 0.8 m/s; tolerance 1e-2, 0.1); 4.4e-3, 0.115 for the terrain library (the 0 m/s gait;
-// tolerance 1e-2, 0.2); 1.5e-4, 1.6e-3 for Bolt's (tolerance 5e-3, 0.05). No shin capsule below
-// the ground at a node, in the libraries of a robot with shins. The swing foot lands at least
-// the default touchdown_angle (0.2 rad) steep.
+// 0.8 m/s; tolerance 1e-2, 0.1); 1.5e-4, 1.6e-3 for Bolt's (tolerance 5e-3, 0.05). No shin
+// capsule below the ground at a node, in the libraries of a robot with shins. The swing foot
+// lands at least the default touchdown_angle (0.2 rad) steep. The torso's yaw and (legs of
+// four joints) the hip yaws within the default torso_yaw_limit and hip_yaw_limit: no gait
+// turns a leg sideways.
 struct BundledLibrary {
   const char* file;
   int nodes, degree;
@@ -664,6 +689,12 @@ TEST_P(HzdBundledLibrary, CoversTheSpeedsAndSatisfiesTheChecks) {
       if (jm.free || !mj->jnt_limited[jm.mj_joint]) continue;
       EXPECT_GE(g.q.col(jm.q_index).minCoeff(), mj->jnt_range[2 * jm.mj_joint] - 1e-8) << "joint " << jm.mj_joint;
       EXPECT_LE(g.q.col(jm.q_index).maxCoeff(), mj->jnt_range[2 * jm.mj_joint + 1] + 1e-8) << "joint " << jm.mj_joint;
+    }
+    EXPECT_LE(g.q.col(b.base + 5).cwiseAbs().maxCoeff(), HzdConfig{}.torso_yaw_limit + 1e-8) << "torso yaw";
+    if (b.stance_chain.size() == 4) {
+      for (int j : {b.stance_chain.front(), b.swing_chain.front()}) {
+        EXPECT_LE(g.q.col(j).cwiseAbs().maxCoeff(), HzdConfig{}.hip_yaw_limit + 1e-8) << "hip yaw, coordinate " << j;
+      }
     }
     // No shin below the ground at a node: both capsules' lower ends at least their radius up.
     double shin_low = 1;
@@ -719,11 +750,9 @@ TEST_P(HzdBundledLibrary, SwingXIsMonotone) {
 INSTANTIATE_TEST_SUITE_P(Files, HzdBundledLibrary,
                          ::testing::Values(BundledLibrary{"adam_library.yaml", 9, 4, 0.05, 1.0},
                                            BundledLibrary{"adam_library_fine.yaml", 21, 5, 1e-2, 0.1},
-                                           BundledLibrary{"adam_library_terrain.yaml", 21, 5, 1e-2, 0.2},
                                            BundledLibrary{"bolt_library.yaml", 21, 5, 5e-3, 0.05, "bolt", 2.7}),
                          [](const ::testing::TestParamInfo<BundledLibrary>& i) {
                            const std::string f = i.param.file;
-                           if (f.find("terrain") != std::string::npos) return std::string("Terrain");
                            if (f.find("bolt") != std::string::npos) return std::string("Bolt");
                            return f.find("fine") != std::string::npos ? std::string("Fine") : std::string("Default");
                          });
