@@ -182,6 +182,26 @@ TEST(HzdNlp, AssembledDerivativesMatchFiniteDifferencesOnTheThreeJointBiped) {
   expectAssembledDerivativesMatchFiniteDifferences(b, config);
 }
 
+// The hip yaws' bound is ±hip_yaw_limit within the MJCF range, at every node; a limit that
+// leaves nothing of a joint's range is one error naming the key and the joint.
+TEST(HzdRobot, HipYawsAreBoundedWithinTheirRange) {
+  const Biped& b = adam();
+  HzdConfig c = smallConfig();
+  c.hip_yaw_limit = 0.1;
+  const GaitProblem p(b, c, 0.2);
+  const auto& L = p.layout();
+  for (int k = 0; k < L.nodes(); ++k) {
+    for (int j : {b.stance_chain.front(), b.swing_chain.front()}) {
+      EXPECT_DOUBLE_EQ(p.lower()[L.q(k) + j], std::max(b.q_lower[j], -0.1)) << "node " << k;
+      EXPECT_DOUBLE_EQ(p.upper()[L.q(k) + j], std::min(b.q_upper[j], 0.1)) << "node " << k;
+    }
+  }
+  const auto v = test::adamVariant("hzd_hip_yaw_range", {{"range=\"-0.175 1.571\"", "range=\"0.3 1.571\""}});
+  const Biped moved = loadBiped(v.robot());
+  testing::expectInputErrorNaming([&] { GaitProblem(moved, smallConfig(), 0.2); },
+                                  {"hip_yaw_limit", "left_hip_yaw"});
+}
+
 // Legs the outputs are not defined for (five joints each: a twist and a toe joint added
 // below each knee) are refused, naming the joint counts.
 TEST(HzdRobot, LegsOfOtherThanThreeOrFourJointsAreRefused) {

@@ -80,6 +80,13 @@ GaitProblem::GaitProblem(const Biped& biped, const HzdConfig& config, double vx)
       for (int j : {biped.stance_chain.front(), biped.swing_chain.front()}) {
         x_lower_[L.q(k) + j] = std::max(biped.q_lower[j], -config.hip_yaw_limit);
         x_upper_[L.q(k) + j] = std::min(biped.q_upper[j], config.hip_yaw_limit);
+        if (x_lower_[L.q(k) + j] > x_upper_[L.q(k) + j]) {
+          std::ostringstream m;
+          m << "hzd config: key 'hip_yaw_limit': ±" << config.hip_yaw_limit << " rad leaves nothing of the range ["
+            << biped.q_lower[j] << ", " << biped.q_upper[j] << "] of '" << biped.model.coordinate_names[j] << "' in "
+            << biped.model_file.string();
+          throw InputError(m.str());
+        }
       }
     }
     for (int i = 0; i < nu; ++i) {
