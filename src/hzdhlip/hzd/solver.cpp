@@ -94,7 +94,8 @@ void centreSplitPowers(const GaitProblem& p, double mu, Eigen::VectorXd& x, Mult
       const int a = L.powerPlus(k) + i, b = L.powerMinus(k) + i;
       const bool a_bound = m.z_lower[a] >= m.z_lower[b];
       const int on = a_bound ? a : b, off = a_bound ? b : a;
-      const double z = std::max(m.z_lower[on], 1e-12);
+      const double z = m.z_lower[on];
+      if (!(z > 1e-8)) continue;  // no multiplier to centre on: left as the neighbour had it
       const double shift = std::max(mu / z - std::min(x[a], x[b]), 0.0);
       x[a] += shift;
       x[b] += shift;
