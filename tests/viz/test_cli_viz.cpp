@@ -56,10 +56,17 @@ TEST(VizCli, ViewWithoutDisplayIsExitCode2) {
   EXPECT_NE(r.err.find("no display: run under xvfb-run"), std::string::npos) << r.err;
 }
 
+// The environment of a viewer process: under the sanitizers (scripts/sanitize_env.sh) without
+// the leak check at its exit, whose stop-the-world tracer faults on the dynamic TLS of the
+// OpenGL driver's threads ("Tracer caught signal 11", intermittently; `LSAN_OPTIONS=use_tls=0`
+// avoids it but reports the driver's TLS-held blocks as leaks). AddressSanitizer's other
+// checks stay on; in the Release build the variable does nothing.
+const char* const kViewerEnv = "env ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\"";
+
 // The viewer runs the standing ADAM for 0.3 s of simulated time and quits.
 TEST(VizCli, ViewRunsUnderXvfb) {
   if (!test::ensureXDisplay()) GTEST_SKIP() << "Xvfb is not installed";
-  const RunResult r = runTool("view --duration 0.3 --width 480 --height 360 --json");
+  const RunResult r = runTool("view --duration 0.3 --width 480 --height 360 --json", kViewerEnv);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["sim_time"].get<double>(), 0.3, 1e-6);  // --duration ends at exactly that time
@@ -77,7 +84,8 @@ TEST(VizCli, ViewAppliesTheScenariosPushes) {
   { std::ofstream(dir / "push.yaml") << walk << "pushes:\n  - {t: 1.0, force: [0, 150, 0], duration: 0.1}\n"; }
   { std::ofstream(dir / "none.yaml") << walk; }
   auto view = [&](const std::string& file) {
-    const RunResult r = runTool("view " + test::quoteShell(dir / file) + " --duration 1.1 --json --width 320 --height 240");
+    const RunResult r =
+        runTool("view " + test::quoteShell(dir / file) + " --duration 1.1 --json --width 320 --height 240", kViewerEnv);
     EXPECT_EQ(r.code, 0) << r.err;
     return nlohmann::json::parse(r.out);
   };
@@ -109,8 +117,10 @@ TEST(VizCli, ViewBuildsTheScenariosTerrain) {
   const auto mats = generateTerrain(sim::parseScenario(yaml, "rough.yaml").terrain_spec).size();
   ASSERT_GT(mats, 5u);
   { std::ofstream(dir / "flat.yaml") << "duration: 5.0\n"; }
-  const RunResult r = runTool("view " + test::quoteShell(dir / "rough.yaml") + " --duration 0.5 --json --width 320 --height 240");
-  const RunResult plain = runTool("view " + test::quoteShell(dir / "flat.yaml") + " --duration 0.1 --json --width 320 --height 240");
+  const RunResult r =
+      runTool("view " + test::quoteShell(dir / "rough.yaml") + " --duration 0.5 --json --width 320 --height 240", kViewerEnv);
+  const RunResult plain =
+      runTool("view " + test::quoteShell(dir / "flat.yaml") + " --duration 0.1 --json --width 320 --height 240", kViewerEnv);
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(plain.code, 0) << plain.err;
   const auto j = nlohmann::json::parse(r.out);
