@@ -297,5 +297,48 @@ TEST(SimClosedLoop, SwingRateFollowingTheLateralStepRecoversWithinFourSteps) {
   EXPECT_LE(r.pushes[0].recovery_steps, 4);
 }
 
+
+// The path hold (heading.path_hold, docs/controller.md step 2): walking in place with the
+// ground counted as uneven everywhere (touchdown.uneven.steps 0, so that the hold acts on
+// flat ground), a 6 N s lateral push (the bundled one) moves the walking line 0.1 m to the
+// left. With the hold the robot walks back to its path, the midpoint of its feet at the start
+// (measured: the COM's mean world y over the last 2 s of a 14 s run −0.010 m); without it the
+// line stays where the push left it (measured +0.099 m). Both recover from the push.
+TEST(SimClosedLoop, PathHoldWalksBackToThePathAfterALateralPush) {
+  double line[2] = {0, 0};
+  for (const bool hold : {true, false}) {
+    Scenario sc = loadScenario(dataDir() / "scenarios" / "push_lateral.yaml");
+    sc.duration = 14.0;
+    sc.controller_overrides = YAML::Load(hold ? "touchdown: {uneven: {steps: 0}}"
+                                              : "touchdown: {uneven: {steps: 0}}\nheading: {path_hold: 0}");
+    const std::filesystem::path csv =
+        std::filesystem::temp_directory_path() / (std::string("hzdhlip_path_hold_") + (hold ? "on" : "off") + ".csv");
+    SimOptions opt;
+    opt.log = csv;
+    const SimResult r = simulate(setup(), sc, opt);
+    const LogTable log = readLog(csv);
+    std::filesystem::remove(csv);
+    ASSERT_FALSE(r.fell) << r.fall_reason;
+    ASSERT_EQ(r.pushes.size(), 1u);
+    EXPECT_TRUE(r.pushes[0].recovered);
+    // The COM in the world (the stance foot plus the heading-frame offset), averaged over
+    // the last 2 s: eight steps, so the sway cancels.
+    const auto &t = log.column("t"), &h = log.column("heading"), &fy = log.column("stance_foot_y");
+    const auto &cx = log.column("com_x"), &cy = log.column("com_y");
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < sc.duration - 2.0) continue;
+      sum += fy[i] + std::sin(h[i]) * cx[i] + std::cos(h[i]) * cy[i];
+      ++n;
+    }
+    ASSERT_GT(n, 0);
+    line[hold ? 0 : 1] = sum / n;
+    std::printf("  path hold %s: walking line at y = %+.3f m\n", hold ? "on" : "off", line[hold ? 0 : 1]);
+  }
+  EXPECT_LT(std::abs(line[0]), 0.03) << "with the hold, back on the path";
+  EXPECT_GT(line[1], 0.06) << "without it, where the push left it";
+}
+
 }  // namespace
 }  // namespace hzdhlip::sim

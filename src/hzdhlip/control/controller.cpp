@@ -64,6 +64,8 @@ void Controller::reset(const RobotState& s) {
   d.st.heading = s.q[m.base + 5];
   d.heading_td = d.st.heading;
   d.course = d.st.heading;
+  d.path = 0.5 * (pl + pr).head<2>();
+  d.cross_track = 0;
   const Eigen::Vector3d& pst = stance == Side::Left ? pl : pr;
   const Eigen::Vector3d& psw = stance == Side::Left ? pr : pl;
   d.swing_start = rot2(d.st.heading).transpose() * (psw - pst).head<2>();

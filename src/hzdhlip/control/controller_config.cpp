@@ -105,10 +105,10 @@ void touchdownKeys(Schema<C>& c) {
            "... and the swing height reference's by this τ; 0: off");
   c.number("touchdown.height_transition.max", &C::height_transition_max, nonNegative(), "m", "jumps clipped to this");
   c.number("touchdown.uneven.threshold", &C::uneven_threshold, nonNegative(), "m",
-           "a stance foot this much above or below the last one marks the ground uneven (swing.clearance and "
-           "heading.follow act only on uneven ground)");
+           "a stance foot this much above or below the last one marks the ground uneven (swing.clearance, "
+           "heading.follow and heading.path_hold act only on uneven ground)");
   c.integer("touchdown.uneven.steps", &C::uneven_steps, Range::between(0, 1000, "steps"), "",
-            "... for this many steps; 0: always uneven (clearance and heading follow everywhere)");
+            "... for this many steps; 0: always uneven (clearance, heading follow and path hold everywhere)");
 }
 
 // swing: the swing foot's reference and the swing leg's joints (stage_swing_foot.cpp,
@@ -149,6 +149,9 @@ void headingKeys(Schema<C>& c) {
   c.number("heading.follow.deadband", &C::heading_follow_deadband, nonNegative(), "rad", "... beyond this yaw error");
   c.number("heading.course_hold", &C::course_hold, nonNegative(), "1/s",
            "a heading off the commanded course (the integral of the yaw rate command) turns back at this rate; 0: off");
+  c.number("heading.path_hold", &C::path_hold, nonNegative(), "1/s",
+           "on uneven ground (touchdown.uneven): a walking line off the commanded path (the integral of the "
+           "commanded velocity) is walked back to at this rate times the offset, across the course; 0: off");
 }
 
 // yaw: the torso's yaw through the arms (stage_task_targets.cpp).

@@ -125,6 +125,8 @@ struct ControllerConfig {
   double heading_follow_deadband = 0.0;  // only the torso yaw error beyond this is followed [rad]
   double course_hold = 2.0;           // a heading that drifted off the course (the integral of the
                                       //   commanded yaw rate) turns back at this rate [1/s]; 0: off
+  double path_hold = 0.5;             // on uneven ground, a walking line off the commanded path (the integral of the
+                                      //   commanded velocity) is walked back to at this rate [1/s]; 0: off
   double yaw_rate_max = 1.0;          // |commanded yaw rate| bound [rad/s]
   double vy_max = 0.4;                // |commanded v_y| bound [m/s]
 

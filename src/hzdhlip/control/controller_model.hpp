@@ -107,6 +107,8 @@ struct ControllerData {
   bool have_com_z_ref = false;
   double heading_td = 0;         // heading at touchdown
   double course = 0;             // the integral of the commanded yaw rate (course_hold)
+  Eigen::Vector2d path = Eigen::Vector2d::Zero();  // the integral of the commanded velocity (path_hold), world [m]
+  double cross_track = 0;        // the walking line's offset from the path, left of the course [m]
   int uneven_left = 0;           // steps the ground still counts as uneven (touchdown.uneven)
   bool uneven() const { return uneven_left > 0; }
   Eigen::Vector2d step_bias = Eigen::Vector2d::Zero();  // integral step offsets (x; y in left-stance sign, mirrored)

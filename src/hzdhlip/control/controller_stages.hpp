@@ -2,7 +2,7 @@
 // free function of (const ControllerModel&, ControllerData&, inputs) in its own file, whose
 // opening comment gives the equations (labels of the paper, Sec. III-B and IV-B):
 //
-//   stageHeading       stage_heading.cpp      heading frame: command bounds, course hold, heading follow
+//   stageHeading       stage_heading.cpp      heading frame: command bounds, course hold, heading follow, path hold
 //   stageGaitBlend     stage_gait_blend.cpp   convex blend of the two nearest library gaits (IV-B)
 //   stageMeasure       stage_measure.cpp      measured feet, COM and its velocity
 //   stageTouchdown     stage_touchdown.cpp    stance switch: touchdown or time fallback

@@ -9,6 +9,8 @@
 //   integral action (frontal)   b_y ← clamp(b_y − integral.gain_y · clamp(±(p⁻ − p_H)), ±integral.max_y)
 //   step-time adaptation        τ_td ← τ_td + stepping.time_adaptation · (τ − τ_td)   (contact only)
 //   height transition           the COM and swing height references' jumps, faded out later
+//   walking line                e = the new and old stance feet's midpoint off the path, across
+//                               the course (heading.path_hold, stage_heading.cpp)
 #include <algorithm>
 
 #include "hzdhlip/control/controller_stages.hpp"
@@ -76,6 +78,9 @@ void touchdown(const ControllerModel& m, ControllerData& d, double t, double tau
   const int hy = m.hip_yaw[static_cast<int>(st.stance)];
   d.stance_yaw_td = hy >= 0 ? q[hy] : 0.0;
   d.heading_td = st.heading;
+  // The walking line: the midpoint of the two stance feet, its offset from the path across the course.
+  const Eigen::Vector2d line = 0.5 * (new_stance_pos + old_stance_pos).head<2>() - d.path;
+  d.cross_track = -std::sin(d.course) * line.x() + std::cos(d.course) * line.y();
   d.new_step = true;
   d.capture_now = d.capture_next;
   d.capture_next = false;
