@@ -22,6 +22,7 @@
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
 #include "support/sim_support.hpp"
+#include "support/world_com.hpp"
 
 namespace hzdhlip::sim {
 namespace {
@@ -321,19 +322,28 @@ TEST(SimClosedLoop, PathHoldWalksBackToThePathAfterALateralPush) {
     ASSERT_FALSE(r.fell) << r.fall_reason;
     ASSERT_EQ(r.pushes.size(), 1u);
     EXPECT_TRUE(r.pushes[0].recovered);
-    // The COM in the world (the stance foot plus the heading-frame offset), averaged over
-    // the last 2 s: eight steps, so the sway cancels.
-    const auto &t = log.column("t"), &h = log.column("heading"), &fy = log.column("stance_foot_y");
-    const auto &cx = log.column("com_x"), &cy = log.column("com_y");
+    // The COM's world y averaged over the last 2 s: eight steps, so the sway cancels.
+    const auto& t = log.column("t");
+    const auto com = testing::worldCom(log);
     double sum = 0;
     int n = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       if (t[i] < sc.duration - 2.0) continue;
-      sum += fy[i] + std::sin(h[i]) * cx[i] + std::cos(h[i]) * cy[i];
+      sum += com[i].y;
       ++n;
     }
     ASSERT_GT(n, 0);
     line[hold ? 0 : 1] = sum / n;
+    // The log's ctl_vy is the lateral command the controller acted on: the hold's, where the
+    // scenario's cmd_vy stays 0.
+    const auto &cmd = log.column("cmd_vy"), &ctl = log.column("ctl_vy");
+    double held = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) held = std::max(held, std::abs(ctl[i] - cmd[i]));
+    if (hold) {
+      EXPECT_GT(held, 0.02) << "the hold's lateral command is in the log";
+    } else {
+      EXPECT_EQ(held, 0.0) << "without the hold the controller walks the scenario's command";
+    }
     std::printf("  path hold %s: walking line at y = %+.3f m\n", hold ? "on" : "off", line[hold ? 0 : 1]);
   }
   EXPECT_LT(std::abs(line[0]), 0.03) << "with the hold, back on the path";

@@ -16,6 +16,7 @@
 #include "hzdhlip/sim/simulator.hpp"
 #include "hzdhlip/util/files.hpp"
 #include "support/sim_support.hpp"
+#include "support/world_com.hpp"
 
 namespace hzdhlip::sim {
 namespace {
@@ -45,17 +46,12 @@ LoggedRun runLogged(const std::string& name) {
 enum class Tracked { Yaw, X, Y };
 double largestGapToTheIntegratedCommand(const LogTable& log, Tracked what, double t0) {
   const auto& t = log.column("t");
-  const auto& h = log.column("heading");
-  const auto& fx = log.column("stance_foot_x");
-  const auto& fy = log.column("stance_foot_y");
-  const auto& cx = log.column("com_x");
-  const auto& cy = log.column("com_y");
   const auto& yaw = log.column("torso_yaw");
   const auto& rate = log.column(what == Tracked::Yaw ? "cmd_yaw_rate" : what == Tracked::X ? "cmd_vx" : "cmd_vy");
+  const auto com = testing::worldCom(log);
   auto value = [&](std::size_t i, double unwrapped_yaw) {
-    // The COM in the world: the stance foot plus the heading-frame offset, rotated.
-    if (what == Tracked::X) return fx[i] + std::cos(h[i]) * cx[i] - std::sin(h[i]) * cy[i];
-    if (what == Tracked::Y) return fy[i] + std::sin(h[i]) * cx[i] + std::cos(h[i]) * cy[i];
+    if (what == Tracked::X) return com[i].x;
+    if (what == Tracked::Y) return com[i].y;
     return unwrapped_yaw;
   };
   double integral = 0, gap = 0, unwrapped = yaw[0], start = 0;

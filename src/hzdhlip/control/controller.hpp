@@ -62,6 +62,9 @@ struct ControllerStatus {
   Eigen::Vector2d step_raw = Eigen::Vector2d::Zero();     // l_R before filter and bounds
   Eigen::Vector2d step = Eigen::Vector2d::Zero();         // l_R after filter and bounds
   double gait_vx = 0;                    // speed of the blended gait actually used
+  // The command this tick acted on: the given one within the heading stage's bounds, with
+  // the course hold's yaw rate and the path hold's lateral correction (heading frame).
+  Command command;
   bool command_clamped = false;          // the command was outside the library's range
   bool safe_stop = false;                // bad input (NaN state): torques are damping only
   // Added for logging and the simulator's metrics:

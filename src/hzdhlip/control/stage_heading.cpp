@@ -40,6 +40,7 @@ void stageHeading(const ControllerModel& m, ControllerData& d, const RobotState&
     const double excess = std::copysign(std::max(0.0, std::abs(e) - cfg.heading_follow_deadband), e);
     st.heading += std::min(1.0, cfg.heading_follow * dt) * excess;
   }
+  st.command = cmd;
 }
 
 }  // namespace hzdhlip::control
