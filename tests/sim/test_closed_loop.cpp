@@ -339,6 +339,9 @@ TEST(SimClosedLoop, PathHoldWalksBackToThePathAfterALateralPush) {
     const auto &cmd = log.column("cmd_vy"), &ctl = log.column("ctl_vy");
     double held = 0;
     for (std::size_t i = 0; i < t.size(); ++i) held = std::max(held, std::abs(ctl[i] - cmd[i]));
+    const auto& uneven = log.column("uneven");
+    EXPECT_EQ(std::count(uneven.begin(), uneven.end(), 1.0), static_cast<long>(uneven.size()))
+        << "with touchdown.uneven.steps 0 every tick counts the ground as uneven";
     if (hold) {
       EXPECT_GT(held, 0.02) << "the hold's lateral command is in the log";
     } else {

@@ -46,6 +46,7 @@ void Controller::reset(const RobotState& s) {
   d.warned_clamp = false;
   d.com_z_jump = d.swing_z_jump = 0;
   d.uneven_left = m.cfg.uneven_steps == 0 ? 1 : 0;  // steps 0: uneven everywhere
+  d.st.uneven = d.uneven();
   d.have_com_z_ref = false;
   d.q_ik = s.q;
   d.qd_ik.setZero();

@@ -66,6 +66,7 @@ struct ControllerStatus {
   // the course hold's yaw rate and the path hold's lateral correction (heading frame).
   Command command;
   bool command_clamped = false;          // the command was outside the library's range
+  bool uneven = false;                   // this step counts the ground as uneven (touchdown.uneven)
   bool safe_stop = false;                // bad input (NaN state): torques are damping only
   // Added for logging and the simulator's metrics:
   double period = 0;                     // T_S of the blended gait [s]

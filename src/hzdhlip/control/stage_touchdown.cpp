@@ -61,6 +61,7 @@ void touchdown(const ControllerModel& m, ControllerData& d, double t, double tau
   } else if (d.uneven_left > 0) {
     --d.uneven_left;
   }
+  st.uneven = d.uneven();
   st.stance = other(st.stance);
   st.steps += 1;
   st.t_step_start = t;

@@ -54,6 +54,7 @@ const std::vector<LogColumn>& logColumns() {
       HZDHLIP_COL("ctl_yaw_rate", "{:.4f}", st(t).command.yaw_rate),
       HZDHLIP_COL("stance", "{}", sideName(st(t).stance)),
       HZDHLIP_COL("steps", "{}", st(t).steps),
+      HZDHLIP_COL("uneven", "{:d}", static_cast<int>(st(t).uneven)),
       HZDHLIP_COL("tau", "{:.4f}", st(t).tau),
       HZDHLIP_COL("stance_foot_x", "{:.5f}", st(t).stance_foot.x()),
       HZDHLIP_COL("stance_foot_y", "{:.5f}", st(t).stance_foot.y()),
