@@ -51,6 +51,8 @@ py::dict statusDict(const control::ControllerStatus& s) {
   d["stance_foot"] = Eigen::Vector3d(s.stance_foot);
   d["heading"] = s.heading;
   d["command_clamped"] = s.command_clamped;
+  d["command"] = s.command;  // what the tick acted on: within the bounds, the holds' corrections included
+  d["uneven"] = s.uneven;
   d["safe_stop"] = s.safe_stop;
   d["ik_residual"] = s.ik_residual;
   return d;

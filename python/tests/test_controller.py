@@ -57,6 +57,10 @@ def test_torques_within_bounds_and_state_is_a_view(robot, library):
     tau = controller.update(state, hzdhlip.Command())
     assert tau.shape == (robot.nu,) and numpy.all(numpy.abs(tau) <= 33.5)
     assert not controller.status["safe_stop"]
+    # The command the tick acted on: v_y within heading.vy_max (0.4 m/s), on flat ground.
+    controller.update(state, hzdhlip.Command(0.0, 1.0, 0.0))
+    assert controller.status["command"].vy == pytest.approx(0.4)
+    assert not controller.status["uneven"]
 
 
 def test_nan_state_gives_the_safe_state(robot, library):
